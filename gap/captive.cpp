@@ -61,9 +61,9 @@ CaptiveRig::CaptiveRig(const Case& c, const std::string& variant, int panels_alo
   resistance_index_ = model_index(craft, "resistance");
   if (auto it = c.pending.find("resistance"); it != c.pending.end()) resistance_section_ = it->second;
   else resistance_section_ = nlohmann::json::object();
-  InputIssues issues;
-  JsonReader r(resistance_section_, "/resistance", issues);
-  base_resistance_k_ = parse_resistance_config(r).form_factor_k;
+  // The built craft's k: the case's, plus any form-factor change of its corrections file.
+  base_resistance_k_ =
+      dynamic_cast<const CalmWaterResistance&>(*craft.forces[resistance_index_]).config().form_factor_k;
   z_rest_ = -built_->geometry.zG_above_water_m;
   trim_rest_ = built_->geometry.rest.pose.trim_rad;
 }

@@ -481,15 +481,8 @@ nlohmann::json gap_json(const GapResult& r) {
 }
 
 void save_gap_corrections(const GapResult& r, const fs::path& file, const std::string& description) {
-  std::string d = description;
-  if (r.form_factor_delta != 0) {
-    std::ostringstream m;
-    m << " The fit also names form-factor: raise the case's resistance.form_factor_k by " << std::setprecision(4)
-      << r.form_factor_delta << " (the corrections file has no key for it).";
-    d += m.str();
-  }
   if (file.has_parent_path()) fs::create_directories(file.parent_path());
-  save_corrections_file(file, r.correction_terms, d);
+  save_corrections_file(file, CorrectionsFile{r.correction_terms, r.form_factor_delta}, description);
   // Add the standard errors (the format accepts "stderr" per term).
   std::ifstream in(file);
   nlohmann::json j = nlohmann::json::parse(in);
@@ -498,6 +491,9 @@ void save_gap_corrections(const GapResult& r, const fs::path& file, const std::s
     for (const auto& e : r.effects)
       for (const auto& p : e.parameters)
         if (t.value("name", "") == p.name) t["stderr"] = p.stderr;
+  for (const auto& e : r.effects)
+    for (const auto& p : e.parameters)
+      if (is_form_factor(p.name)) j["form_factor_k_delta_stderr"] = p.stderr;
   std::ofstream(file) << j.dump(2) << "\n";
 }
 
@@ -566,8 +562,8 @@ fs::path write_gap_report(const GapResult& r, const fs::path& out, const std::st
       << "`. Enable it with `\"corrections\": {\"file\": \"" << corrections_file.filename().string()
       << "\"}` in the case (the path is relative to the case folder).\n";
     if (r.form_factor_delta != 0)
-      m << "The form factor is not a correction term: raise `resistance.form_factor_k` in the case by "
-        << r.form_factor_delta << ".\n";
+      m << "The form-factor change is in the same file as `form_factor_k_delta` = " << r.form_factor_delta
+        << ": it is added to the case's `resistance.form_factor_k`.\n";
     m << "\n";
   }
   m << "## Where model and data disagree (per test type and observable)\n\n"
@@ -603,16 +599,21 @@ std::vector<CorrectionTerm> heel_coupling_suppression(const CaptiveRig& rig, dou
   for (double p : phi_deg) t.points.push_back({{Fr, p}, {}, {}, 0});
   std::vector<PointKinematics> kin;
   const TestTable m = rig.measure_table(t, &kin);
+  // Per force (Y row 0, N row 2) a least-squares fit of [phi, phi|phi|] to minus the
+  // model's response: the linear term alone leaves the phi|phi| part (about 20 % at 10 deg).
   std::vector<CorrectionTerm> out;
-  for (const auto& [name, j] : {std::pair<const char*, std::size_t>{"Y_phi", 0}, {"N_phi", 2}}) {
-    const CorrectionTerm term = parse_term(name, 1.0);
-    double sff = 0, sfy = 0;
+  for (const auto& [force, j] : {std::pair<const char*, std::size_t>{"Y", 0}, {"N", 2}}) {
+    const std::string names[2] = {std::string(force) + "_phi", std::string(force) + "_phiaphi"};
+    Eigen::MatrixXd X(static_cast<Eigen::Index>(m.points.size()), 2);
+    Eigen::VectorXd y(X.rows());
     for (std::size_t i = 0; i < m.points.size(); ++i) {
-      const double f = term_response(rig.basis(), TestType::heel, kin[i], term)[j];
-      sff += f * f;
-      sfy += f * (-m.points[i].values[j]);
+      const auto r = static_cast<Eigen::Index>(i);
+      for (int k = 0; k < 2; ++k)
+        X(r, k) = term_response(rig.basis(), TestType::heel, kin[i], parse_term(names[k], 1.0))[j];
+      y(r) = -m.points[i].values[j];
     }
-    out.push_back(parse_term(name, sff > 0 ? sfy / sff : 0.0));
+    const Eigen::VectorXd c = X.colPivHouseholderQr().solve(y);
+    for (int k = 0; k < 2; ++k) out.push_back(parse_term(names[k], c(k)));
   }
   return out;
 }

@@ -124,8 +124,9 @@ std::filesystem::path write_gap_report(const GapResult& r, const std::filesystem
 /// is stated in its description (the file format has no key for it).
 void save_gap_corrections(const GapResult& r, const std::filesystem::path& file, const std::string& description);
 
-/// Heel-coupling suppression (paper Figure 10): Y_phi, N_phi fitted by least squares to
-/// minus the model's own heel response Y'(phi), N'(phi) at Fr over `phi_deg`.
+/// Heel-coupling suppression (paper Figure 10): Y_phi, Y_phiaphi, N_phi, N_phiaphi (in that
+/// order) fitted by least squares to minus the model's own heel response Y'(phi), N'(phi)
+/// at Fr over `phi_deg`.
 std::vector<CorrectionTerm> heel_coupling_suppression(const CaptiveRig& rig, double Fr,
                                                       const std::vector<double>& phi_deg);
 

@@ -351,6 +351,102 @@ std::vector<ReferenceCurve> read_reference_curves(const fs::path& file) {
   return curves;
 }
 
+bool curve_on_plane(const ReferenceCurve& c, const Plane& p) {
+  if (c.axis != p.axis || (c.fixed && !same(*c.fixed, p.fixed))) return false;
+  if (c.variant && *c.variant != p.variant) return false;
+  return !c.heading_deg || same(*c.heading_deg, p.heading_deg);
+}
+
+namespace {
+/// The curve at x by linear interpolation in its points sorted by x; NaN outside them.
+double curve_at(const ReferenceCurve& c, double x) {
+  std::vector<std::pair<double, double>> pts;
+  for (std::size_t i = 0; i < c.x.size(); ++i)
+    if (std::isfinite(c.x[i]) && std::isfinite(c.Fr[i])) pts.emplace_back(c.x[i], c.Fr[i]);
+  std::sort(pts.begin(), pts.end());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (same(pts[i].first, x)) return pts[i].second;
+    if (i + 1 < pts.size() && pts[i].first < x && x < pts[i + 1].first) {
+      const double w = (x - pts[i].first) / (pts[i + 1].first - pts[i].first);
+      return pts[i].second + w * (pts[i + 1].second - pts[i].second);
+    }
+  }
+  return kNaN;
+}
+}  // namespace
+
+std::vector<ThresholdDistance> threshold_distances(const std::vector<GridLine>& lines,
+                                                   const std::vector<ReferenceCurve>& curves) {
+  std::vector<ThresholdDistance> out;
+  for (const GridLine& g : lines) {
+    // The lowest boundary into surf-riding from a free-running label below it (none,
+    // marginal, or overtaking: a craft still settling after a surge past the crest).
+    const Boundary* capture = nullptr;
+    for (const Boundary& b : g.boundaries)
+      if (b.kind == LabelKind::surf && b.to == "surf-riding" && b.from != "wave-blocking") {
+        capture = &b;
+        break;
+      }
+    if (!capture) continue;
+    for (const ReferenceCurve& c : curves) {
+      if (c.line_kind != "threshold") continue;
+      if ((c.variant && *c.variant != g.variant) ||
+          (c.heading_deg && !same(*c.heading_deg, g.heading_deg)))
+        continue;
+      const bool along_lambda = c.axis == PlaneAxis::lambda_over_L;
+      const double fixed = along_lambda ? g.H_over_lambda : g.lambda_over_L;
+      if (c.fixed && !same(*c.fixed, fixed)) continue;
+      const double Fr = curve_at(c, along_lambda ? g.lambda_over_L : g.H_over_lambda);
+      if (!std::isfinite(Fr)) continue;
+      const bool seen = std::any_of(out.begin(), out.end(), [&](const ThresholdDistance& d) {
+        return d.curve == c.name && d.variant == g.variant && same(d.heading_deg, g.heading_deg) &&
+               same(d.H_over_lambda, g.H_over_lambda) && same(d.lambda_over_L, g.lambda_over_L);
+      });
+      if (seen) continue;  // the same line on the other plane through it
+      ThresholdDistance d;
+      d.variant = g.variant;
+      d.curve = c.name;
+      d.heading_deg = g.heading_deg;
+      d.H_over_lambda = g.H_over_lambda;
+      d.lambda_over_L = g.lambda_over_L;
+      d.Fr_simulated = capture->Fr;
+      d.Fr_threshold = Fr;
+      d.grid_step_Fr = capture->Fr_above - capture->Fr_below;
+      out.push_back(d);
+    }
+  }
+  return out;
+}
+
+void print_threshold_distances(std::ostream& os, const std::vector<ThresholdDistance>& d) {
+  std::vector<std::string> names;
+  for (const auto& x : d)
+    if (std::find(names.begin(), names.end(), x.variant + "\t" + x.curve) == names.end())
+      names.push_back(x.variant + "\t" + x.curve);
+  if (names.empty()) return;
+  os << "Analytical surf-riding threshold vs the simulated capture boundary (Fr_threshold - "
+        "Fr_simulated; > 0: the line lies above; threshold_distances.csv):\n";
+  for (const std::string& key : names) {
+    const std::string variant = key.substr(0, key.find('\t')), curve = key.substr(key.find('\t') + 1);
+    double sum = 0, lo = 1e300, hi = -1e300, step = 0;
+    int n = 0;
+    for (const auto& x : d) {
+      if (x.variant != variant || x.curve != curve) continue;
+      const double v = x.distance();
+      sum += v;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+      step = std::max(step, x.grid_step_Fr);
+      ++n;
+    }
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(3) << "  " << variant << ", " << curve << ": " << n
+         << (n == 1 ? " line" : " lines") << ", mean " << std::showpos << sum / n << ", range "
+         << lo << " to " << hi << std::noshowpos << " (grid step in Fr " << step << ")\n";
+    os << line.str();
+  }
+}
+
 void write_csv(const fs::path& file, const std::vector<std::string>& header,
                const std::vector<std::vector<std::string>>& rows) {
   if (file.has_parent_path()) fs::create_directories(file.parent_path());
@@ -405,6 +501,21 @@ MapsResult write_maps(const SweepOutcomes& sweep, const fs::path& dir,
     res.files.push_back(dir / "boundaries.csv");
   }
 
+  res.threshold_distances = threshold_distances(res.lines, reference);
+  if (std::any_of(reference.begin(), reference.end(),
+                  [](const ReferenceCurve& c) { return c.line_kind == "threshold"; })) {
+    std::vector<std::vector<std::string>> rows;
+    for (const ThresholdDistance& d : res.threshold_distances)
+      rows.push_back({d.variant, num(d.heading_deg), num(d.H_over_lambda), num(d.lambda_over_L),
+                      d.curve, num(d.Fr_simulated), num(d.Fr_threshold), num(d.distance()),
+                      num(d.grid_step_Fr)});
+    write_csv(dir / "threshold_distances.csv",
+              {"variant", "heading_deg", "H_over_lambda", "lambda_over_L", "curve",
+               "Fr_simulated", "Fr_threshold", "distance_Fr", "grid_step_Fr"},
+              rows);
+    res.files.push_back(dir / "threshold_distances.csv");
+  }
+
   nlohmann::json figures = nlohmann::json::array();
   for (const Plane& p : map_planes(sweep.cells)) {
     const std::string tag = p.tag();
@@ -431,10 +542,10 @@ MapsResult write_maps(const SweepOutcomes& sweep, const fs::path& dir,
         for (std::size_t i = 0; i < l.x.size(); ++i)
           rows.push_back({l.name, "boundary", num(l.x[i]), num(l.Fr[i])});
       for (const ReferenceCurve& r : reference) {
-        if (r.axis != p.axis || (r.fixed && !same(*r.fixed, p.fixed))) continue;
+        if (!curve_on_plane(r, p)) continue;
         if (r.map != "any" && r.map != name(*kind)) continue;
         for (std::size_t i = 0; i < r.x.size(); ++i)
-          rows.push_back({r.name, "reference", num(r.x[i]), num(r.Fr[i])});
+          rows.push_back({r.name, r.line_kind, num(r.x[i]), num(r.Fr[i])});
       }
       return rows;
     };

@@ -55,26 +55,53 @@ struct Polyline {
 std::vector<Polyline> plane_boundaries(const Plane& plane, LabelKind kind,
                                        const std::vector<GridLine>& lines);
 
-/// A published (e.g. digitised) boundary to draw for reference.
+/// A line drawn for reference on the planes it belongs to: a published (e.g. digitised)
+/// boundary, or an analytical surf-riding threshold of the craft (`broach maps` computes
+/// those in the app layer, from the solver's 1-DOF surge model, and passes them in).
 struct ReferenceCurve {
   std::string name;
   PlaneAxis axis = PlaneAxis::lambda_over_L;
   std::optional<double> fixed;  ///< the plane's fixed value; absent: every plane of that axis
   std::string map = "any";      ///< "surf", "broach" or "any"
-  std::vector<double> x, Fr;    ///< in file order
+  std::optional<std::string> variant;  ///< only this variant's planes (absent: every variant)
+  std::optional<double> heading_deg;   ///< only planes at this heading (absent: every heading)
+  std::string line_kind = "reference";  ///< the lines CSV's kind: "reference" or "threshold"
+  std::vector<double> x, Fr;            ///< in file order
 };
+/// Whether the curve belongs on the plane (axis, fixed value, variant, heading).
+bool curve_on_plane(const ReferenceCurve& c, const Plane& p);
 /// CSV with a header naming curve,axis,fixed,x,Fr and optionally map (docs/maps.md). Every
 /// problem is collected with its line number and thrown once as InputError.
 std::vector<ReferenceCurve> read_reference_curves(const std::filesystem::path& file);
 
+/// The distance between an analytical surf-riding threshold and the simulated one, on one
+/// grid line of the sweep: the simulated Fr at which surf-riding (capture) begins, against
+/// the threshold curve interpolated linearly at the line's λ/L or H/λ.
+struct ThresholdDistance {
+  std::string variant, curve;
+  double heading_deg = 0, H_over_lambda = 0, lambda_over_L = 0;
+  double Fr_simulated = kNaN;  ///< the lowest boundary into surf-riding (from none, marginal, overtaking)
+  double Fr_threshold = kNaN;  ///< the curve at this line
+  double grid_step_Fr = kNaN;  ///< the Fr spacing of the bracketing grid points
+  double distance() const { return Fr_threshold - Fr_simulated; }  ///< > 0: line above
+};
+/// For every grid line with a boundary into surf-riding and every "threshold" curve on a
+/// plane through that line (a curve covering the line's value), the distance.
+std::vector<ThresholdDistance> threshold_distances(const std::vector<GridLine>& lines,
+                                                   const std::vector<ReferenceCurve>& curves);
+/// A readable summary: per curve the number of lines, the mean and the extreme distances.
+void print_threshold_distances(std::ostream& os, const std::vector<ThresholdDistance>& d);
+
 struct MapsResult {
   nlohmann::json index;  ///< what figures.json holds
   std::vector<GridLine> lines;
+  std::vector<ThresholdDistance> threshold_distances;  ///< also in threshold_distances.csv
   std::vector<std::filesystem::path> files;  ///< every CSV and JSON written
 };
 
 /// Writes DIR/cells.csv, DIR/boundaries.csv, per plane DIR/<plane>.csv, per figure
-/// DIR/<figure>_lines.csv, and DIR/figures.json (the index the plotting script reads).
+/// DIR/<figure>_lines.csv, and DIR/figures.json (the index the plotting script reads);
+/// with "threshold" curves also DIR/threshold_distances.csv.
 MapsResult write_maps(const SweepOutcomes& sweep, const std::filesystem::path& dir,
                       const std::vector<ReferenceCurve>& reference = {},
                       const BoundaryThresholds& t = {});

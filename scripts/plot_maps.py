@@ -124,6 +124,11 @@ def draw_lines(ax, lines, legend, boundary_kinds=("boundary",), dashed_kinds=())
         ax.plot(x, y, "--", color=colour, linewidth=2.0, zorder=3)
         ax.annotate(name, (x[-1], y[-1]), textcoords="offset points", xytext=(4, 2), fontsize=8, color=colour)
         legend.append(Line2D([], [], linestyle="--", color=colour, linewidth=2.0, label=name + " (reference)"))
+    # The craft's analytical surf-riding thresholds (broach maps --thresholds auto).
+    for j, (name, (kind, x, y)) in enumerate(polylines(lines, ("threshold",)).items()):
+        ls = "-." if "Melnikov" in name else "-"
+        ax.plot(x, y, ls, color="darkred", linewidth=2.2 if ls == "-" else 1.4, zorder=3, alpha=0.85)
+        legend.append(Line2D([], [], linestyle=ls, color="darkred", linewidth=2.0, label=name))
 
 
 def draw_symbols(ax, rows, kind, regime_col, legend, order):

@@ -90,7 +90,7 @@ BuiltCraft build_craft_model(const Case& c, const std::string& variant_name, con
   const AutopilotConfig autopilot = parse_autopilot(section(c, "autopilot"), issues);
   const RadiationSettings radiation = parse_radiation(section(c, "radiation"), issues);
   JsonReader resistance_reader(section(c, "resistance"), "/resistance", issues);
-  const ResistanceConfig resistance = parse_resistance_config(resistance_reader);
+  ResistanceConfig resistance = parse_resistance_config(resistance_reader);
   JsonReader waterjet_reader(section(c, "waterjet"), "/waterjet", issues);
   const WaterjetConfig waterjet = parse_waterjet_config(waterjet_reader);
   // "manoeuvring": {"hull": ..., "crossflow_drag": ..., "skeg_lift": ..., "roll_damping": ...}
@@ -110,6 +110,15 @@ BuiltCraft build_craft_model(const Case& c, const std::string& variant_name, con
   CorrectionsConfig corrections = parse_corrections_config(corr_r);
   issues.throw_if_any();
   corrections = with_file_terms(corrections, c.source.parent_path());
+  // A form-factor change from the corrections (the model-gap workflow's "form-factor").
+  if (corrections.form_factor_k_delta != 0) {
+    resistance.form_factor_k += corrections.form_factor_k_delta;
+    if (!(resistance.form_factor_k >= 0 && resistance.form_factor_k <= 1))
+      issues.add("/corrections/form_factor_k_delta",
+                 "resistance.form_factor_k + form_factor_k_delta = " +
+                     std::to_string(resistance.form_factor_k) + ", outside [0, 1]");
+    issues.throw_if_any();
+  }
 
   const MeshResolution res = opt.panels_along > 0 ? c.mesh.with_panels_along(opt.panels_along) : c.mesh;
   BuiltCraft out{Craft{}, CraftGeometry{}, build_craft(c, v, res)};

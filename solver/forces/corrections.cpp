@@ -14,10 +14,11 @@ namespace {
 
 constexpr std::array<CorrectionDof, 4> kDofs{CorrectionDof::X, CorrectionDof::Y, CorrectionDof::K,
                                              CorrectionDof::N};
-constexpr std::array<Regressor, 12> kRegressors{
-    Regressor::v,       Regressor::r,       Regressor::v_abs_v, Regressor::r_abs_r,
-    Regressor::v_abs_r, Regressor::r_abs_v, Regressor::phi,     Regressor::v_phi,
-    Regressor::u,       Regressor::vdot,    Regressor::rdot,    Regressor::one};
+constexpr std::array<Regressor, 13> kRegressors{
+    Regressor::v,       Regressor::r,       Regressor::v_abs_v,     Regressor::r_abs_r,
+    Regressor::v_abs_r, Regressor::r_abs_v, Regressor::phi,         Regressor::phi_abs_phi,
+    Regressor::v_phi,   Regressor::u,       Regressor::vdot,        Regressor::rdot,
+    Regressor::one};
 
 int dof_row(CorrectionDof d) {
   switch (d) {
@@ -65,6 +66,8 @@ double u2_times_regressor(Regressor reg, double U, double L, const MotionState& 
       return L * r * std::abs(v);
     case Regressor::phi:
       return U * U * phi;
+    case Regressor::phi_abs_phi:
+      return U * U * phi * std::abs(phi);
     case Regressor::v_phi:
       return U * v * phi;
     case Regressor::u:
@@ -80,7 +83,7 @@ double u2_times_regressor(Regressor reg, double U, double L, const MotionState& 
 
 std::string valid_names_hint() {
   return "expected <F>_<r> with F one of X, Y, K, N and r one of v, r, vav, rar, var, rav, "
-         "phi, vphi, u, vdot, rdot, 0 (e.g. Y_v, N_vav, K_v, Y_vdot, X_0)";
+         "phi, phiaphi, vphi, u, vdot, rdot, 0 (e.g. Y_v, N_vav, K_v, Y_vdot, X_0)";
 }
 
 std::optional<CorrectionDof> dof_from(std::string_view s) {
@@ -189,6 +192,8 @@ std::string_view regressor_spelling(Regressor r) {
       return "r'|v'|";
     case Regressor::phi:
       return "phi";
+    case Regressor::phi_abs_phi:
+      return "phi|phi|";
     case Regressor::v_phi:
       return "v'phi";
     case Regressor::u:
@@ -219,6 +224,8 @@ std::string_view regressor_suffix(Regressor r) {
       return "rav";
     case Regressor::phi:
       return "phi";
+    case Regressor::phi_abs_phi:
+      return "phiaphi";
     case Regressor::v_phi:
       return "vphi";
     case Regressor::u:
@@ -279,6 +286,8 @@ double regressor_value(Regressor r, double v_p, double r_p, double phi, double u
       return r_p * std::abs(v_p);
     case Regressor::phi:
       return phi;
+    case Regressor::phi_abs_phi:
+      return phi * std::abs(phi);
     case Regressor::v_phi:
       return v_p * phi;
     case Regressor::u:
@@ -300,11 +309,12 @@ CorrectionsConfig parse_corrections_config(JsonReader& r) {
   cfg.speed = speed == "reference" ? SpeedBasis::reference : SpeedBasis::instantaneous;
   if (r.has("terms")) cfg.terms = read_terms(r.raw("terms"), r.path_of("terms"), r.issues());
   cfg.file = r.string_or("file", "");
+  cfg.form_factor_k_delta = r.number_or("form_factor_k_delta", 0.0, {.min = -1, .max = 1});
   r.reject_unknown();
   return cfg;
 }
 
-std::vector<CorrectionTerm> load_corrections_file(const std::filesystem::path& path) {
+CorrectionsFile load_corrections_file(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path.string(), "cannot open the corrections file");
   nlohmann::json j;
@@ -316,26 +326,28 @@ std::vector<CorrectionTerm> load_corrections_file(const std::filesystem::path& p
   InputIssues issues;
   const std::string where = path.string() + ": ";
   JsonReader r(j, where, issues);
-  std::vector<CorrectionTerm> terms;
+  CorrectionsFile f;
   if (r.ok()) {
     r.string_or("description", "");
     if (r.has("terms"))
-      terms = read_terms(r.raw("terms"), r.path_of("terms"), issues);
+      f.terms = read_terms(r.raw("terms"), r.path_of("terms"), issues);
     else
       issues.add(r.path_of("terms"), "missing required list of terms");
+    f.form_factor_k_delta = r.number_or("form_factor_k_delta", 0.0, {.min = -1, .max = 1});
+    r.number_or("form_factor_k_delta_stderr", 0.0, {.min = 0});
     r.reject_unknown();
   }
   issues.throw_if_any();
-  return terms;
+  return f;
 }
 
-void save_corrections_file(const std::filesystem::path& path,
-                           const std::vector<CorrectionTerm>& terms,
+void save_corrections_file(const std::filesystem::path& path, const CorrectionsFile& f,
                            const std::string& description) {
   nlohmann::json j;
   if (!description.empty()) j["description"] = description;
   j["terms"] = nlohmann::json::array();
-  for (const auto& t : terms) j["terms"].push_back({{"name", t.name()}, {"value", t.coefficient}});
+  for (const auto& t : f.terms) j["terms"].push_back({{"name", t.name()}, {"value", t.coefficient}});
+  if (f.form_factor_k_delta != 0) j["form_factor_k_delta"] = f.form_factor_k_delta;
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path.string());
   out << j.dump(2) << "\n";
@@ -345,8 +357,9 @@ CorrectionsConfig with_file_terms(CorrectionsConfig cfg, const std::filesystem::
   if (cfg.file.empty()) return cfg;
   std::filesystem::path p(cfg.file);
   if (p.is_relative()) p = case_dir / p;
-  const auto extra = load_corrections_file(p);
-  cfg.terms.insert(cfg.terms.end(), extra.begin(), extra.end());
+  const CorrectionsFile extra = load_corrections_file(p);
+  cfg.terms.insert(cfg.terms.end(), extra.terms.begin(), extra.terms.end());
+  cfg.form_factor_k_delta += extra.form_factor_k_delta;
   return cfg;
 }
 

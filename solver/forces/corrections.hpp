@@ -7,13 +7,14 @@
 //   K = 1/2 rho U^2 B^2 L c f      N = 1/2 rho U^2 B L^2 c f
 //
 // with the regressor f one of
-//   v'  r'  v'|v'|  r'|r'|  v'|r'|  r'|v'|  phi  v'phi  u'  vdot'  rdot'  1
+//   v'  r'  v'|v'|  r'|r'|  v'|r'|  r'|v'|  phi  phi|phi|  v'phi  u'  vdot'  rdot'  1
 //   v' = v/U, r' = r L/U, u' = u/U - 1, vdot' = vdot L/U^2, rdot' = rdot L^2/U^2, phi in rad.
 // L = Lpp, B = B_wl (prime_basis), U the instantaneous horizontal speed sqrt(u^2 + v^2)
 // (or, with speed "reference", the run's reference speed U0).
 //
 // Names: "<F>_<r>" with F in {X, Y, K, N} and r in
-//   v, r, vav (v'|v'|), rar (r'|r'|), var (v'|r'|), rav (r'|v'|), phi, vphi (v'phi),
+//   v, r, vav (v'|v'|), rar (r'|r'|), var (v'|r'|), rav (r'|v'|), phi, phiaphi (phi|phi|),
+//   vphi (v'phi),
 //   u (u'), vdot, rdot, 0 (the constant 1)
 // so "Y_v", "N_r", "Y_vav", "N_phi", "K_v", "Y_vdot", "N_rdot", "X_0" (resistance offset)
 // are all terms; parse_term() maps a name to its term and rejects anything else.
@@ -69,7 +70,9 @@ PrimeBasis prime_basis(const CraftGeometry& g, const Environment& env,
                        SpeedBasis speed = SpeedBasis::instantaneous);
 
 enum class CorrectionDof { X, Y, K, N };
-enum class Regressor { v, r, v_abs_v, r_abs_r, v_abs_r, r_abs_v, phi, v_phi, u, vdot, rdot, one };
+enum class Regressor {
+  v, r, v_abs_v, r_abs_r, v_abs_r, r_abs_v, phi, phi_abs_phi, v_phi, u, vdot, rdot, one
+};
 
 std::string_view dof_name(CorrectionDof d);        ///< "X", "Y", "K", "N"
 std::string_view regressor_spelling(Regressor r);  ///< "v'", "v'|v'|", "vdot'", "1", ...
@@ -101,28 +104,39 @@ struct CorrectionsConfig {
   std::vector<CorrectionTerm> terms;  ///< summed when a term appears twice
   std::string file;                   ///< optional corrections file, relative to the case folder
   SpeedBasis speed = SpeedBasis::instantaneous;
+  /// Added to the resistance model's form factor k of (1 + k) R_F (the model-gap
+  /// workflow's "form-factor" effect); k + delta must stay in [0, 1].
+  double form_factor_k_delta = 0;
 };
 
 /// The case section:
 ///   { "speed": "instantaneous"|"reference",
 ///     "terms": [ {"name": "Y_v", "value": -0.01},
 ///                {"force": "N", "regressor": "phi", "coefficient": 0.002} ],
+///     "form_factor_k_delta": 0.05,
 ///     "file": "corrections.json" }
 /// Every issue recorded with its JSON path; unknown keys and names rejected.
 CorrectionsConfig parse_corrections_config(JsonReader& r);
 
-/// Reads a corrections file { "terms": [ {"name": "Y_v", "value": -0.01, "stderr": 0.001}, ...] }
-/// ("stderr" and a top-level "description" are accepted and ignored). Throws InputError
-/// with every issue, each located as "<file>: /terms/2/name".
-std::vector<CorrectionTerm> load_corrections_file(const std::filesystem::path& path);
+/// A corrections file: the model-gap workflow's output, picked up by `broach run` and
+/// `broach sweep` through the case's "corrections": {"file": ...}.
+struct CorrectionsFile {
+  std::vector<CorrectionTerm> terms;
+  double form_factor_k_delta = 0;  ///< added to resistance.form_factor_k
+};
+
+/// Reads { "terms": [ {"name": "Y_v", "value": -0.01, "stderr": 0.001}, ...],
+///         "form_factor_k_delta": 0.05, "form_factor_k_delta_stderr": 0.01 }
+/// ("stderr", the delta's stderr and a top-level "description" are accepted and ignored).
+/// Throws InputError with every issue, each located as "<file>: /terms/2/name".
+CorrectionsFile load_corrections_file(const std::filesystem::path& path);
 
 /// Writes the file format load_corrections_file reads (the model-gap workflow's output).
-void save_corrections_file(const std::filesystem::path& path,
-                           const std::vector<CorrectionTerm>& terms,
+void save_corrections_file(const std::filesystem::path& path, const CorrectionsFile& f,
                            const std::string& description = "");
 
-/// cfg with the terms of cfg.file (resolved against case_dir) appended; cfg unchanged if
-/// no file is named.
+/// cfg with the terms of cfg.file (resolved against case_dir) appended and its form-factor
+/// change added; cfg unchanged if no file is named.
 CorrectionsConfig with_file_terms(CorrectionsConfig cfg, const std::filesystem::path& case_dir);
 
 /// The correction block as a force model ("corrections").

@@ -53,14 +53,30 @@ TEST(MapsCli, TinySweepGivesPngSvgAndCsvForEveryFigure) {
       slurp(dir / "maps" / "surf_map_bare_heading0_lambda_at_H0.06_lines.csv");
   EXPECT_NE(lines.find("U0 = c,celerity,1,0.3989422804014327"), std::string::npos) << lines;
   EXPECT_NE(lines.find("Maki,reference,1.5,0.36"), std::string::npos) << lines;
+  // The craft's own surf-riding thresholds (1-DOF surge model) on the following-seas map
+  // only, with their distance to the simulated boundary (docs/surf-threshold.md).
+  EXPECT_NE(r.out.find("Surf-riding thresholds of the craft: drawn on 1 of 1"), std::string::npos)
+      << r.out;
+  EXPECT_NE(lines.find("heteroclinic threshold (1-DOF surge),threshold,1,0.3"), std::string::npos)
+      << lines;
+  EXPECT_NE(lines.find("Melnikov threshold (1-DOF surge),threshold,1.5,0.3"), std::string::npos)
+      << lines;
+  EXPECT_EQ(slurp(dir / "maps" / "surf_map_bare_heading20_lambda_at_H0.06_lines.csv")
+                .find("threshold"),
+            std::string::npos);
+  EXPECT_EQ(slurp(dir / "maps" / "threshold_distances.csv")
+                .rfind("variant,heading_deg,H_over_lambda,lambda_over_L,curve,Fr_simulated,", 0),
+            0u);
   EXPECT_EQ(slurp(dir / "maps" / "boundaries.csv")
                 .rfind("variant,heading_deg,H_over_lambda,lambda_over_L,kind,", 0),
             0u);
 
   // After broach classify, maps reads the stored labels.
   ASSERT_EQ(broach(dir, "classify tiny.h5").code, 0);
-  const CliResult again = broach(dir, "maps tiny.h5 --out maps2 --no-plots");
+  const CliResult again = broach(dir, "maps tiny.h5 --out maps2 --no-plots --thresholds off");
   ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.out.find("Surf-riding thresholds of the craft: off"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "maps2" / "threshold_distances.csv"));
   EXPECT_NE(again.out.find("labels from the store"), std::string::npos) << again.out;
   EXPECT_EQ(slurp(dir / "maps2" / "cells.csv"), cells);
   EXPECT_FALSE(fs::exists(dir / "maps2" / "surf_map_bare_heading0_lambda_at_H0.06.png"));

@@ -1,10 +1,12 @@
 // The paper's heel-coupling suppression (section 4, Figure 10): the model's own sway force
-// and yaw moment due to heel are cancelled by injected Y_phi, N_phi, fitted to minus the
-// model's heel response; the dashed lines of Figure 10 (Fr 0.50) are ~0 up to 10 deg.
+// and yaw moment due to heel are cancelled by injected Y_phi, Y_phiaphi, N_phi, N_phiaphi,
+// fitted to minus the model's heel response; the dashed lines of Figure 10 (Fr 0.50) are
+// ~0 up to 10 deg.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
+#include <numbers>
 
 #include "gap_fixture.hpp"
 
@@ -30,23 +32,32 @@ TEST(HeelCouplingSuppression, CancelsSwayForceAndYawMomentDueToHeelUpToTenDegree
     max_after_Y = std::max(max_after_Y, std::abs(after.value(i, "Yp")));
     max_after_N = std::max(max_after_N, std::abs(after.value(i, "Np")));
   }
-  std::cout << "  " << terms[0].name() << " = " << terms[0].coefficient << ", " << terms[1].name() << " = "
-            << terms[1].coefficient << "\n  max |Y'| " << max_before_Y << " -> " << max_after_Y << ", max |N'| "
-            << max_before_N << " -> " << max_after_N << "\n";
+  std::cout << "  ";
+  for (const auto& t : terms) std::cout << t.name() << " = " << t.coefficient << "  ";
+  std::cout << "\n  max |Y'| " << max_before_Y << " -> " << max_after_Y << ", max |N'| " << max_before_N
+            << " -> " << max_after_N << "\n";
   // The model does respond to heel (otherwise there is nothing to suppress) ...
   EXPECT_GT(max_before_Y, 1e-5);
   EXPECT_GT(max_before_N, 1e-5);
-  // ... and the linear correction removes most of it up to 10 deg. What is left is the part
-  // of the model's response that is not linear in phi (it grows about as phi|phi| here),
-  // which no linear term cancels; against the sway force of a 10 deg drift (Y' ~ 0.022)
-  // it is 0.1 %.
-  EXPECT_LT(max_after_Y, 0.25 * max_before_Y);
-  EXPECT_LT(max_after_N, 0.25 * max_before_N);
+  // ... and phi plus phi|phi| cancel it up to 10 deg, as the dashed lines of Figure 10
+  // (~0). The linear term alone left about 20 % (the response grows about as phi|phi|);
+  // what is left now is the response's higher odd powers: measured 4.9 % (Y') and 4.3 %
+  // (N') of the model's own (tolerance 8 %), and against the sway force of a 10 deg drift
+  // (Y' ~ 0.022) 0.024 % (tolerance 0.05 %).
+  EXPECT_LT(max_after_Y, 0.08 * max_before_Y);
+  EXPECT_LT(max_after_N, 0.08 * max_before_N);
   const double Y_drift_10 = std::abs(rig.measure(TestType::steady_drift, {0.5, 10.0, 0.0}).values[1]);
-  EXPECT_LT(max_after_Y, 0.002 * Y_drift_10);
-  // The coefficients are minus the model's own slopes: heel to starboard gives the model
-  // a starboard turning moment (N' > 0, as the paper's solid lines), so N_phi < 0.
-  EXPECT_LT(terms[1].coefficient * before.value(phis.size() - 1, "Np"), 0);
+  EXPECT_LT(max_after_Y, 0.0005 * Y_drift_10);
+  // The coefficients oppose the model's own response: heel to starboard gives the model a
+  // starboard turning moment (N' > 0, as the paper's solid lines), so the correction of
+  // N at +10 deg is negative.
+  ASSERT_EQ(terms.size(), 4u);
+  EXPECT_EQ(terms[2].name(), "N_phi");
+  EXPECT_EQ(terms[3].name(), "N_phiaphi");
+  const double phi10 = 10 * std::numbers::pi / 180;
+  EXPECT_LT((terms[2].coefficient * phi10 + terms[3].coefficient * phi10 * phi10) *
+                before.value(phis.size() - 1, "Np"),
+            0);
 }
 
 }  // namespace

@@ -154,5 +154,77 @@ TEST(ReferenceCurves, BadRowsAreReportedWithTheirLineNumbers) {
   EXPECT_THROW(read_reference_curves(f), InputError);
 }
 
+
+// The app layer passes the craft's analytical thresholds in as "threshold" curves; a curve
+// belongs only on the planes of its variant and heading, and its distance to the simulated
+// capture boundary is the curve, interpolated linearly at the line, minus the boundary.
+TEST(ThresholdCurves, DrawnOnlyOnTheirVariantAndHeadingPlanes) {
+  Plane p;
+  p.variant = "bare";
+  p.heading_deg = 0;
+  p.axis = PlaneAxis::lambda_over_L;
+  p.fixed = 0.06;
+  ReferenceCurve c;
+  c.axis = PlaneAxis::lambda_over_L;
+  c.fixed = 0.06;
+  c.variant = "bare";
+  c.heading_deg = 0.0;
+  EXPECT_TRUE(curve_on_plane(c, p));
+  p.heading_deg = 20;
+  EXPECT_FALSE(curve_on_plane(c, p));
+  p.heading_deg = 0;
+  p.variant = "skegs";
+  EXPECT_FALSE(curve_on_plane(c, p));
+  c.variant.reset();  // a published curve: every variant
+  EXPECT_TRUE(curve_on_plane(c, p));
+  p.fixed = 0.08;
+  EXPECT_FALSE(curve_on_plane(c, p));
+}
+
+TEST(ThresholdCurves, DistanceIsTheInterpolatedLineMinusTheCaptureBoundary) {
+  GridLine g;
+  g.variant = "bare";
+  g.heading_deg = 0;
+  g.H_over_lambda = 0.06;
+  g.lambda_over_L = 1.25;
+  Boundary to_marginal{LabelKind::surf, "none", "marginal", 0.27, 0.25, 0.30, "midpoint"};
+  Boundary capture{LabelKind::surf, "marginal", "surf-riding", 0.325, 0.30, 0.35, "midpoint"};
+  Boundary blocking{LabelKind::surf, "surf-riding", "wave-blocking", 0.446, 0.4, 0.45, "U0 = c"};
+  g.boundaries = {to_marginal, capture, blocking};
+  GridLine far = g;  // a line the curve does not cover
+  far.lambda_over_L = 3.0;
+  GridLine heading20 = g;
+  heading20.heading_deg = 20;
+
+  ReferenceCurve het;
+  het.name = "het";
+  het.axis = PlaneAxis::lambda_over_L;
+  het.fixed = 0.06;
+  het.variant = "bare";
+  het.heading_deg = 0.0;
+  het.line_kind = "threshold";
+  het.x = {1.5, 1.0};  // unsorted on purpose
+  het.Fr = {0.31, 0.30};
+  ReferenceCurve published = het;  // a reference curve gives no distance
+  published.line_kind = "reference";
+  // The same line on the (Fr, H/λ) plane through it: counted once.
+  ReferenceCurve het_h = het;
+  het_h.axis = PlaneAxis::H_over_lambda;
+  het_h.fixed = 1.25;
+  het_h.x = {0.05, 0.07};
+  het_h.Fr = {0.31, 0.30};
+
+  const auto d = threshold_distances({g, far, heading20}, {het, published, het_h});
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].curve, "het");
+  EXPECT_DOUBLE_EQ(d[0].Fr_simulated, 0.325);
+  EXPECT_NEAR(d[0].Fr_threshold, 0.305, 1e-12);  // halfway between 1.0 and 1.5
+  EXPECT_NEAR(d[0].distance(), -0.020, 1e-12);
+  EXPECT_NEAR(d[0].grid_step_Fr, 0.05, 1e-12);
+  std::ostringstream os;
+  print_threshold_distances(os, d);
+  EXPECT_NE(os.str().find("bare, het: 1 line, mean -0.020"), std::string::npos) << os.str();
+}
+
 }  // namespace
 }  // namespace broach::postproc

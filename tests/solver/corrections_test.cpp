@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "solver/craft_builder.hpp"
+#include "solver/forces/resistance.hpp"
 #include "solver/input_error.hpp"
 #include "solver/json_reader.hpp"
 
@@ -80,7 +82,11 @@ TEST(CorrectionTerms, EveryTermMatchesItsPrimeDefinition) {
     EXPECT_NEAR(got / expected, 1.0, 1e-12) << name;
     ++checked;
   }
-  EXPECT_EQ(checked, 40);  // 4 forces x 10 velocity/angle regressors
+  EXPECT_EQ(checked, 44);  // 4 forces x 11 velocity/angle regressors
+  // phi|phi| by hand: odd in phi, quadratic in its size (heel-coupling suppression).
+  const Eval heeled(u, v, r, -0.2);
+  EXPECT_NEAR(Corrections::term_wrench(parse_term("N_phiaphi", c), kBasis, heeled.in).moment_b.z(),
+              q * B * L * L * c * (-0.04), 1e-9 * q * B * L * L);
 }
 
 // The names of the model-gap effect library (issue 8) all parse to the intended terms.
@@ -114,7 +120,7 @@ TEST(CorrectionNames, ModelGapLibraryNamesParse) {
     EXPECT_EQ(t.coefficient, 1.5);
     EXPECT_EQ(t.name(), c.name);
   }
-  EXPECT_EQ(correction_names().size(), 48u);
+  EXPECT_EQ(correction_names().size(), 52u);  // 4 forces x 13 regressors
   EXPECT_THROW(parse_term("Y_w", 1), InputError);
   EXPECT_THROW(parse_term("y_v", 1), InputError);
   EXPECT_FALSE(find_term("Z_v", 1));
@@ -159,18 +165,22 @@ TEST(CorrectionFile, RoundTripAndBadEntriesNamed) {
   const auto file = dir / "corrections.json";
   const std::vector<CorrectionTerm> terms{parse_term("Y_v", -0.0123456789012345),
                                           parse_term("N_phi", 1e-3), parse_term("X_0", -0.002)};
-  save_corrections_file(file, terms, "test");
-  const auto back = load_corrections_file(file);
-  ASSERT_EQ(back.size(), 3u);
+  save_corrections_file(file, {terms, 0.0625}, "test");
+  const CorrectionsFile back = load_corrections_file(file);
+  ASSERT_EQ(back.terms.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_EQ(back[i].name(), terms[i].name());
-    EXPECT_EQ(back[i].coefficient, terms[i].coefficient);
+    EXPECT_EQ(back.terms[i].name(), terms[i].name());
+    EXPECT_EQ(back.terms[i].coefficient, terms[i].coefficient);
   }
-  // The case section naming the file picks its terms up.
+  EXPECT_EQ(back.form_factor_k_delta, 0.0625);
+  // The case section naming the file picks its terms and its form-factor change up.
   CorrectionsConfig cfg;
   cfg.terms = {parse_term("K_v", 0.01)};
   cfg.file = "corrections.json";
-  EXPECT_EQ(with_file_terms(cfg, dir).terms.size(), 4u);
+  cfg.form_factor_k_delta = 0.01;
+  const CorrectionsConfig merged = with_file_terms(cfg, dir);
+  EXPECT_EQ(merged.terms.size(), 4u);
+  EXPECT_DOUBLE_EQ(merged.form_factor_k_delta, 0.0725);
 
   const auto bad = dir / "bad.json";
   std::ofstream(bad)
@@ -182,8 +192,49 @@ TEST(CorrectionFile, RoundTripAndBadEntriesNamed) {
     ASSERT_EQ(e.issues().size(), 1u);
     EXPECT_EQ(e.issues()[0].where, bad.string() + ": /terms/1/name");
   }
+  std::ofstream(bad) << R"({"terms": [], "form_factor_k_delta": "big"})";
+  try {
+    load_corrections_file(bad);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.issues().size(), 1u);
+    EXPECT_EQ(e.issues()[0].where, bad.string() + ": /form_factor_k_delta");
+  }
   std::ofstream(bad) << "{ not json";
   EXPECT_THROW(load_corrections_file(bad), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+// The form-factor effect of the model-gap workflow travels in the corrections file as
+// form_factor_k_delta and reaches the resistance model of every run: k of (1 + k) R_F is
+// the case's k plus the delta, exactly; a delta that takes k out of [0, 1] is refused,
+// naming its path.
+TEST(CorrectionFile, FormFactorChangeReachesTheResistanceModel) {
+  const auto dir = std::filesystem::temp_directory_path() / "broach_corrections_ff_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ifstream in(std::string(BROACH_SOURCE_DIR) + "/cases/knrm-concept2/case.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["corrections"]["file"] = "fitted.json";
+  const double k0 = j["resistance"].value("form_factor_k", 0.0);
+  std::ofstream(dir / "case.json") << j.dump(2);
+  const auto k_of = [](const BuiltCraft& b) {
+    for (const auto& f : b.craft.forces)
+      if (f->name() == "resistance") return dynamic_cast<const CalmWaterResistance&>(*f).config().form_factor_k;
+    return -1.0;
+  };
+  save_corrections_file(dir / "fitted.json", {{parse_term("X_0", -1e-3)}, 0.125});
+  const Case c = load_case(dir / "case.json");
+  EXPECT_EQ(k_of(build_craft_model(c, "bare", {12})), k0 + 0.125);
+
+  save_corrections_file(dir / "fitted.json", {{}, -0.5 - k0});
+  try {
+    build_craft_model(c, "bare", {12});
+    FAIL() << "a negative form factor was accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.issues().size(), 1u);
+    EXPECT_EQ(e.issues()[0].where, "/corrections/form_factor_k_delta");
+  }
   std::filesystem::remove_all(dir);
 }
 
