@@ -3,6 +3,7 @@
 // writes the corrections file and the report; bad measured data exit 2 naming file and line.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -49,6 +50,39 @@ TEST(GapCli, HiddenSwayDampingIsNamedAndWrittenBesideTheCase) {
   EXPECT_EQ(c["terms"][0]["name"], "Y_v");
   EXPECT_TRUE(c["terms"][0].contains("stderr"));
   EXPECT_TRUE(fs::exists(out / "report.md"));
+}
+
+// A hidden form factor (1 + k) R_F: the workflow names form-factor, writes the change into
+// the corrections file as form_factor_k_delta, and a case naming that file reproduces the
+// measurements: a second gap run on it finds no gap and names nothing.
+TEST(GapCli, HiddenFormFactorTravelsInTheCorrectionsFileAndClosesTheGap) {
+  const fs::path d = scratch("form_factor");
+  const fs::path meas = d / "measured";
+  fs::copy_file(kCase, d / "case.json");
+  auto r = run_broach("captive " + kCase + " --test calm-water --Fr 0.3,0.4,0.5,0.6,0.7,0.8,0.9 -o " +
+                      (meas / "calm-water.csv").string() +
+                      " --panels-along 20 --inject k=0.1 --noise-rel 0.005 --seed 11");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_broach("gap " + (d / "case.json").string() + " --measured " + meas.string() + " --out " +
+                 (d / "report").string() + " --panels-along 20 --no-plots --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["effects"].size(), 1u) << r.out;
+  EXPECT_EQ(j["effects"][0]["name"], "form-factor");
+  const auto c = nlohmann::json::parse(testing::slurp_file(d / "corrections.json"));
+  ASSERT_TRUE(c.contains("form_factor_k_delta")) << c.dump();
+  const double dk = c["form_factor_k_delta"].get<double>(), se = c["form_factor_k_delta_stderr"].get<double>();
+  EXPECT_LT(std::abs(dk - 0.1), 3 * se) << dk << " +- " << se;
+
+  auto cj = nlohmann::json::parse(testing::slurp_file(d / "case.json"));
+  cj["corrections"]["file"] = "corrections.json";
+  std::ofstream(d / "case.json") << cj.dump(2);
+  r = run_broach("gap " + (d / "case.json").string() + " --measured " + meas.string() + " --out " +
+                 (d / "report2").string() + " --panels-along 20 --no-plots --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j2 = nlohmann::json::parse(r.out);
+  EXPECT_LT(j2["gap_before"].get<double>(), 1.5) << r.out;
+  EXPECT_EQ(j2["effects"].size(), 0u) << r.out;
 }
 
 void expect_exit_2(const std::string& file, const std::string& text, const std::string& where,
