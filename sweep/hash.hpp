@@ -1,19 +1,12 @@
 #pragma once
-// FNV-1a, 64 bits (Fowler, Noll, Vo): h = (h XOR byte) * 0x100000001b3 from the offset
-// basis 0xcbf29ce484222325. Defined on bytes, so it is the same on every platform. Not a
-// cryptographic hash: it only has to tell apart the few thousand jobs of a sweep and
-// notice a changed case file (collision odds ~ n^2 / 2^65, about 1e-12 for 8000 jobs).
-#include <cstdint>
-#include <string>
-#include <string_view>
+// The sweep's hashes are the solver's (solver/hash.hpp): the hydrodynamic database keys
+// its hulls with the same FNV-1a. Re-exported here for the sweep's own code.
+#include "solver/hash.hpp"
 
 namespace broach::sweep {
 
-std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h = 0xcbf29ce484222325ULL);
-/// 16 lower-case hex digits.
-std::string hex64(std::uint64_t v);
-/// The shortest decimal text that reads back as exactly `v` (std::to_chars), so that the
-/// same double always gives the same text, on any platform.
-std::string exact_text(double v);
+using broach::exact_text;
+using broach::fnv1a64;
+using broach::hex64;
 
 }  // namespace broach::sweep

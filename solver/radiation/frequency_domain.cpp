@@ -100,14 +100,111 @@ int wave_rule_order(const SourcePanel& p, const Vector3d& x, double K) {
   return 1;
 }
 
+/// ∫ 2K F over source panel `src` seen from x (potential and gradient), with the rule of
+/// wave_rule_order(); `rules` are src's 1- and 3-point rules.
+void wave_influence(const SourcePanel& src, const TrianglePoints (&rules)[2], const Vector3d& x,
+                    double K, cd& pot, Eigen::Vector3cd& grad) {
+  pot = 0.0;
+  grad.setZero();
+  const int order = wave_rule_order(src, x, K);
+  if (order == 12) {
+    wave_adaptive(src.vertex[0], src.vertex[1], src.vertex[2], src.area, x, K, 0, pot, grad);
+    return;
+  }
+  const TrianglePoints& q = rules[order == 1 ? 0 : 1];
+  for (int j = 0; j < q.count; ++j) {
+    const GreenValue w = free_surface_green_wave_part(x, q.point[j], K);
+    pot += q.weight[j] * w.value;
+    grad += q.weight[j] * w.gradient;
+  }
+}
+
+/// The mirror panel in y = 0 of every panel, or an empty vector if one has none (or is
+/// its own mirror, a panel across the centre plane). Body panels must mirror onto body
+/// panels and lid panels onto lid panels (indices below / above `body_count`).
+std::vector<Eigen::Index> find_mirrors(const std::vector<SourcePanel>& panels,
+                                       std::size_t body_count, double tol) {
+  const std::size_t n = panels.size();
+  std::vector<Eigen::Index> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<Eigen::Index>(i);
+  auto key = [&](Eigen::Index i) { return panels[i].centroid.x(); };
+  std::sort(order.begin(), order.end(),
+            [&](Eigen::Index a, Eigen::Index b) { return key(a) < key(b); });
+  std::vector<double> xs(n);
+  for (std::size_t i = 0; i < n; ++i) xs[i] = key(order[i]);
+  auto same_vertices = [&](const SourcePanel& a, const SourcePanel& b) {
+    for (const Vector3d& v : a.vertex) {
+      const Vector3d m(v.x(), -v.y(), v.z());
+      if (std::none_of(b.vertex.begin(), b.vertex.end(),
+                       [&](const Vector3d& w) { return (w - m).norm() <= tol; }))
+        return false;
+    }
+    return true;
+  };
+  std::vector<Eigen::Index> mirror(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector3d& c = panels[i].centroid;
+    if (std::abs(c.y()) <= tol) return {};  // on the centre plane: its own mirror
+    auto it = std::lower_bound(xs.begin(), xs.end(), c.x() - tol);
+    for (; it != xs.end() && *it <= c.x() + tol; ++it) {
+      const Eigen::Index j = order[it - xs.begin()];
+      if (static_cast<std::size_t>(j) == i ||
+          (i < body_count) != (static_cast<std::size_t>(j) < body_count))
+        continue;
+      const Vector3d& d = panels[j].centroid;
+      if (std::abs(d.y() + c.y()) <= tol && std::abs(d.z() - c.z()) <= tol &&
+          same_vertices(panels[i], panels[j])) {
+        mirror[i] = j;
+        break;
+      }
+    }
+    if (mirror[i] < 0) return {};
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (mirror[mirror[i]] != static_cast<Eigen::Index>(i)) return {};
+  return mirror;
+}
+
+/// Solves A X = B: LU in single precision (twice as fast as double: two complex floats
+/// per SIMD register), then iterative refinement with the residual in double precision
+/// (Wilkinson; Moler 1967) until the correction is below 1e-14 of the solution. Each step
+/// gains a factor cond(A)·ε_float (≈ 1e-5 for the panel method's second-kind equation),
+/// so two or three steps reach double precision. If it does not converge in 8 steps (A
+/// too ill-conditioned, at an irregular frequency), the double-precision LU is used.
+/// `rcond`: 1/(‖A‖₁ ‖A⁻¹‖₁) with ‖A⁻¹‖₁ estimated by two steps of inverse iteration from a
+/// fixed vector (a lower bound, deterministic; cheap, unlike Eigen's estimator, whose
+/// adjoint solves cost as much as a third of the factorisation here).
+MatrixXcd solve_refined(const MatrixXcd& A, const MatrixXcd& B, double& rcond) {
+  using cf = std::complex<float>;
+  const Eigen::PartialPivLU<Eigen::MatrixXcf> lu(A.cast<cf>());
+  auto solve = [&](const MatrixXcd& r) { return MatrixXcd(lu.solve(r.cast<cf>()).cast<cd>()); };
+  const Eigen::Index n = A.rows();
+  Eigen::VectorXcd v(n);
+  for (Eigen::Index i = 0; i < n; ++i) v(i) = cd(1.0, 0.5 * std::sin(static_cast<double>(i)));
+  v = solve(v);
+  v /= v.cwiseAbs().sum();
+  const double inv_norm = solve(v).cwiseAbs().sum();
+  rcond = 1.0 / (A.cwiseAbs().colwise().sum().maxCoeff() * inv_norm);
+  MatrixXcd X = solve(B);
+  for (int it = 0; it < 8; ++it) {
+    const MatrixXcd dX = solve(B - A * X);
+    X += dX;
+    if (dX.cwiseAbs().maxCoeff() <= 1e-14 * X.cwiseAbs().maxCoeff()) return X;
+  }
+  return Eigen::PartialPivLU<MatrixXcd>(A).solve(B);
+}
+
 void check_mesh(const Mesh& wetted, const Vector3d& x_r, const BemOptions& o, double length_scale) {
   std::ostringstream e;
-  if (!(o.rho > 0.0) || !std::isfinite(o.rho)) e << "\n  rho: expected a finite density > 0 kg/m^3, got " << o.rho;
-  if (!(o.g > 0.0) || !std::isfinite(o.g)) e << "\n  g: expected a finite gravity > 0 m/s^2, got " << o.g;
+  if (!(o.rho > 0.0) || !std::isfinite(o.rho))
+    e << "\n  rho: expected a finite density > 0 kg/m^3, got " << o.rho;
+  if (!(o.g > 0.0) || !std::isfinite(o.g))
+    e << "\n  g: expected a finite gravity > 0 m/s^2, got " << o.g;
   if (!(o.sharp_edge_deg >= 0.0 && o.sharp_edge_deg <= 180.0))
     e << "\n  sharp_edge_deg: expected 0..180, got " << o.sharp_edge_deg;
   if (!x_r.allFinite()) e << "\n  reference_point: not finite";
-  if (wetted.size() == 0) e << "\n  wetted: the mesh has no triangles (no panels below the waterline?)";
+  if (wetted.size() == 0)
+    e << "\n  wetted: the mesh has no triangles (no panels below the waterline?)";
   const int nv = static_cast<int>(wetted.vertices.size());
   std::size_t bad = 0, above = 0, lid = 0;
   const double tol = 1e-9 * length_scale;
@@ -127,9 +224,11 @@ void check_mesh(const Mesh& wetted, const Vector3d& x_r, const BemOptions& o, do
   if (bad) e << "\n  wetted: " << bad << " triangles index vertices that do not exist";
   if (above)
     e << "\n  wetted: " << above
-      << " vertex references lie above z = 0; the mesh must be the mean wetted surface (z up, z = 0 the free surface)";
+      << " vertex references lie above z = 0; the mesh must be the mean wetted surface (z up, z = "
+         "0 the free surface)";
   if (lid) e << "\n  wetted: " << lid << " triangles lie in z = 0 (a waterplane lid); remove them";
-  if (!e.str().empty()) throw std::invalid_argument("frequency-domain panel method: bad input:" + e.str());
+  if (!e.str().empty())
+    throw std::invalid_argument("frequency-domain panel method: bad input:" + e.str());
 }
 
 }  // namespace
@@ -146,7 +245,8 @@ std::vector<SourcePanel> waterplane_lid(const std::vector<SourcePanel>& body, do
     for (int e = 0; e < 3; ++e) {
       const int a = ids[i][e], b = ids[i][(e + 1) % 3];
       const Vector3d &pa = body[i].vertex[e], &pb = body[i].vertex[(e + 1) % 3];
-      if (use[std::minmax(a, b)] != 1 || std::abs(pa.z()) > z_tol || std::abs(pb.z()) > z_tol) continue;
+      if (use[std::minmax(a, b)] != 1 || std::abs(pa.z()) > z_tol || std::abs(pb.z()) > z_tol)
+        continue;
       next[a] = {b, pa};
       point[a] = pa;
       point[b] = pb;
@@ -220,17 +320,20 @@ BemBody::BemBody(const Mesh& wetted, const Vector3d& reference_point, const BemO
   for (std::size_t i = 0; i < wetted.size(); ++i) {
     if (wetted.is_internal(i) || wetted.area(i) <= min_area) continue;
     const auto& t = wetted.triangles[i];
-    panels_.push_back(make_source_panel(wetted.vertices[t[0]], wetted.vertices[t[1]], wetted.vertices[t[2]]));
+    panels_.push_back(
+        make_source_panel(wetted.vertices[t[0]], wetted.vertices[t[1]], wetted.vertices[t[2]]));
   }
   body_count_ = panels_.size();
   if (body_count_ == 0)
     throw std::invalid_argument(
-        "frequency-domain panel method: bad input:\n  wetted: no panel of non-zero area below the waterline");
+        "frequency-domain panel method: bad input:\n  wetted: no panel of non-zero area below the "
+        "waterline");
 
-  curvature_ = options.self_curvature_correction
-                   ? panel_mean_curvature(panels_, panel_corner_ids(panels_), true, 1e-9 * length_scale_,
-                                          options.sharp_edge_deg * std::numbers::pi / 180.0)
-                   : std::vector<double>(panels_.size(), 0.0);
+  curvature_ =
+      options.self_curvature_correction
+          ? panel_mean_curvature(panels_, panel_corner_ids(panels_), true, 1e-9 * length_scale_,
+                                 options.sharp_edge_deg * std::numbers::pi / 180.0)
+          : std::vector<double>(panels_.size(), 0.0);
   if (options.irregular_frequency_lid) {
     const auto lid = waterplane_lid(panels_, 1e-9 * length_scale_);
     panels_.insert(panels_.end(), lid.begin(), lid.end());
@@ -238,21 +341,57 @@ BemBody::BemBody(const Mesh& wetted, const Vector3d& reference_point, const BemO
   const Eigen::Index nb = static_cast<Eigen::Index>(body_count_);
   const Eigen::Index n = static_cast<Eigen::Index>(panels_.size());
 
-  // Rankine parts: direct 1/r and the rigid-wall image 1/r' (both ω-independent).
-  rankine_k_.resize(nb, n);
-  rankine_p_.resize(nb, n);
+  // The unknowns: the port half if the mesh is y-symmetric, else every panel.
+  if (options.use_symmetry)
+    mirror_ = find_mirrors(panels_, body_count_, options.symmetry_tolerance * length_scale_);
+  for (int pass = 0; pass < 2; ++pass)  // body panels, then lid panels
+    for (Eigen::Index k = pass == 0 ? 0 : nb; k < (pass == 0 ? nb : n); ++k)
+      if (mirror_.empty() || panels_[k].centroid.y() > 0.0) {
+        rep_.push_back(k);
+        if (pass == 0) ++rep_body_;
+      }
+  const Eigen::Index m_all = static_cast<Eigen::Index>(rep_.size());
+  const int parities = symmetric() ? 2 : 1;
+
+  // Rankine parts: direct 1/r and the rigid-wall image 1/r' (both ω-independent), for the
+  // body rows against every panel, then folded onto the unknowns (source k and its mirror
+  // with sign ±). Lid rows: ∂/∂z of 1/r + 1/r' vanishes on z = 0 except on the lid
+  // panel's own sheet, whose two halves (source and coincident image) give +2π each
+  // from below.
+  for (int p = 0; p < parities; ++p) {
+    rankine_k_[p] = MatrixXd::Zero(m_all, m_all);
+    rankine_p_[p] = MatrixXd::Zero(rep_body_, m_all);
+    for (Eigen::Index ii = rep_body_; ii < m_all; ++ii)
+      rankine_k_[p](ii, ii) = 4.0 * std::numbers::pi;
+  }
+  std::vector<Eigen::Index> column_of(n, -1);  // panel -> unknown (its own or its mirror's)
+  std::vector<double> column_sign(n, 1.0);
+  for (Eigen::Index kk = 0; kk < m_all; ++kk) {
+    column_of[rep_[kk]] = kk;
+    if (symmetric()) {
+      column_of[mirror_[rep_[kk]]] = kk;
+      column_sign[mirror_[rep_[kk]]] = -1.0;
+    }
+  }
   const Vector3d m(1.0, 1.0, -1.0);
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const SourcePanel& src = panels_[k];
-    for (Eigen::Index i = 0; i < nb; ++i) {
-      const Vector3d& x = panels_[i].centroid;
+  for (Eigen::Index ii = 0; ii < rep_body_; ++ii) {
+    const Eigen::Index i = rep_[ii];
+    const Vector3d& x = panels_[i].centroid;
+    const Vector3d& nx = panels_[i].normal;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const SourcePanel& src = panels_[k];
       const SourceInfluence d = i == k ? source_influence_exact(src, x) : source_influence(src, x);
       const SourceInfluence im = source_influence(src, m.cwiseProduct(x));
-      rankine_p_(i, k) = d.potential + im.potential;
-      const Vector3d& nx = panels_[i].normal;
-      const double direct = i == k ? -2.0 * std::numbers::pi - 0.5 * curvature_[i] * d.potential
-                                   : nx.dot(d.velocity);
-      rankine_k_(i, k) = direct + nx.dot(m.cwiseProduct(im.velocity));
+      const double pot = d.potential + im.potential;
+      const double direct =
+          i == k ? -2.0 * std::numbers::pi - 0.5 * curvature_[i] * d.potential : nx.dot(d.velocity);
+      const double vel = direct + nx.dot(m.cwiseProduct(im.velocity));
+      const Eigen::Index kk = column_of[k];
+      for (int p = 0; p < parities; ++p) {
+        const double s = p == 0 ? 1.0 : column_sign[k];
+        rankine_k_[p](ii, kk) += s * vel;
+        rankine_p_[p](ii, kk) += s * pot;
+      }
     }
   }
   normals_.resize(nb, 6);
@@ -267,49 +406,63 @@ BemBody::BemBody(const Mesh& wetted, const Vector3d& reference_point, const BemO
 
 FrequencyResult BemBody::solve(double omega, std::span<const double> headings) const {
   if (!(omega > 0.0) || !std::isfinite(omega))
-    throw std::invalid_argument("frequency-domain panel method: bad input:\n  omega: expected a finite frequency > 0 rad/s, got " +
-                                std::to_string(omega));
+    throw std::invalid_argument(
+        "frequency-domain panel method: bad input:\n  omega: expected a finite frequency > 0 "
+        "rad/s, got " +
+        std::to_string(omega));
   const double K = omega * omega / options_.g;
   const Eigen::Index nb = static_cast<Eigen::Index>(body_count_);
-  const Eigen::Index n = static_cast<Eigen::Index>(panels_.size());
+  const Eigen::Index m_all = static_cast<Eigen::Index>(rep_.size());
+  const bool sym = symmetric();
+  const int parities = sym ? 2 : 1;
 
-  // System matrix: body rows are the normal velocity; lid rows ∂φ/∂z approached from
-  // below (inside the body), which must vanish. On z = 0 the Rankine parts 1/r + 1/r'
-  // have ∂/∂z = 0 except at the lid panel's own sheet, whose two halves (source and
-  // coincident image) give +2π each from below. P: potential at the body centroids.
-  MatrixXcd A(n, n), P(nb, n);
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const SourcePanel& src = panels_[k];
-    TrianglePoints rules[3] = {triangle_points(src, 1), triangle_points(src, 3), triangle_points(src, 12)};
-    for (Eigen::Index i = 0; i < n; ++i) {
+  // System matrices per parity: rows the unknowns' normal velocity (body) or ∂φ/∂z
+  // approached from below (lid, must vanish); P the potential at the body unknowns.
+  // Symmetric: column kk is source rep_[kk] plus (parity 0) or minus (parity 1) its mirror.
+  MatrixXcd A[2], P[2];
+  for (int p = 0; p < parities; ++p) {
+    A[p] = rankine_k_[p].cast<cd>();
+    P[p] = rankine_p_[p].cast<cd>();
+  }
+  const Vector3d lid_normal(0.0, 0.0, 1.0);
+  for (Eigen::Index kk = 0; kk < m_all; ++kk) {
+    const SourcePanel& src = panels_[rep_[kk]];
+    const TrianglePoints rules[2] = {triangle_points(src, 1), triangle_points(src, 3)};
+    SourcePanel msrc;
+    TrianglePoints mrules[2];
+    if (sym) {
+      msrc = panels_[mirror_[rep_[kk]]];
+      mrules[0] = triangle_points(msrc, 1);
+      mrules[1] = triangle_points(msrc, 3);
+    }
+    for (Eigen::Index ii = 0; ii < m_all; ++ii) {
+      const Eigen::Index i = rep_[ii];
       const Vector3d& x = panels_[i].centroid;
-      const int order = wave_rule_order(src, x, K);
-      const TrianglePoints& q = rules[order == 1 ? 0 : order == 3 ? 1 : 2];
-      cd pot = 0.0;
-      Eigen::Vector3cd grad = Eigen::Vector3cd::Zero();
-      if (order == 12) {
-        wave_adaptive(src.vertex[0], src.vertex[1], src.vertex[2], src.area, x, K, 0, pot, grad);
-      } else {
-        for (int j = 0; j < q.count; ++j) {
-          const GreenValue w = free_surface_green_wave_part(x, q.point[j], K);
-          pot += q.weight[j] * w.value;
-          grad += q.weight[j] * w.gradient;
-        }
+      const Vector3d& nx = ii < rep_body_ ? panels_[i].normal : lid_normal;
+      cd pot;
+      Eigen::Vector3cd grad;
+      wave_influence(src, rules, x, K, pot, grad);
+      const cd vel = nx.x() * grad.x() + nx.y() * grad.y() + nx.z() * grad.z();
+      if (!sym) {
+        A[0](ii, kk) += vel;
+        if (ii < rep_body_) P[0](ii, kk) += pot;
+        continue;
       }
-      if (i < nb) {
-        const Vector3d& nx = panels_[i].normal;
-        A(i, k) = rankine_k_(i, k) + (nx.x() * grad.x() + nx.y() * grad.y() + nx.z() * grad.z());
-        P(i, k) = rankine_p_(i, k) + pot;
-      } else {
-        A(i, k) = (i == k ? 4.0 * std::numbers::pi : 0.0) + grad.z();
+      cd mpot;
+      Eigen::Vector3cd mgrad;
+      wave_influence(msrc, mrules, x, K, mpot, mgrad);
+      const cd mvel = nx.x() * mgrad.x() + nx.y() * mgrad.y() + nx.z() * mgrad.z();
+      A[0](ii, kk) += vel + mvel;
+      A[1](ii, kk) += vel - mvel;
+      if (ii < rep_body_) {
+        P[0](ii, kk) += pot + mpot;
+        P[1](ii, kk) += pot - mpot;
       }
     }
   }
 
-  // Right-hand sides: 6 radiation modes, then one diffraction problem per heading.
+  // Incident wave at the body centroids.
   const Eigen::Index nh = static_cast<Eigen::Index>(headings.size());
-  MatrixXcd rhs = MatrixXcd::Zero(n, 6 + nh);  // lid rows: 0
-  rhs.topLeftCorner(nb, 6) = normals_.cast<cd>();
   MatrixXcd phi_incident(nb, nh);
   MatrixXcd dphi_incident(nb, nh);
   for (Eigen::Index h = 0; h < nh; ++h) {
@@ -322,11 +475,43 @@ FrequencyResult BemBody::solve(double omega, std::span<const double> headings) c
       phi_incident(i, h) = phi;
       dphi_incident(i, h) = phi * cd(K * nn.z(), -K * (cb * nn.x() + sb * nn.y()));
     }
-    rhs.col(6 + h).head(nb) = -dphi_incident.col(h);
   }
-  const Eigen::PartialPivLU<MatrixXcd> lu(A);
-  const MatrixXcd sigma = lu.solve(rhs);
-  const MatrixXcd phi = P * sigma;
+
+  // Right-hand sides per parity: the radiation modes of that parity (all 6 without
+  // symmetry; 1, 3, 5 symmetric and 2, 4, 6 antisymmetric), then the diffraction problem
+  // per heading, b = −∂φ_I/∂n (split into (b_i ± b_m(i))/2). Lid rows: 0.
+  std::vector<int> modes[2];
+  for (int j = 0; j < 6; ++j) modes[sym ? j % 2 : 0].push_back(j);
+  MatrixXcd phi = MatrixXcd::Zero(nb, 6 + nh);  // potentials at every body centroid
+  double rcond = std::numeric_limits<double>::infinity();
+  for (int p = 0; p < parities; ++p) {
+    const Eigen::Index nm = static_cast<Eigen::Index>(modes[p].size());
+    MatrixXcd rhs = MatrixXcd::Zero(m_all, nm + nh);
+    for (Eigen::Index ii = 0; ii < rep_body_; ++ii) {
+      const Eigen::Index i = rep_[ii];
+      for (Eigen::Index c = 0; c < nm; ++c) rhs(ii, c) = normals_(i, modes[p][c]);
+      for (Eigen::Index h = 0; h < nh; ++h) {
+        const cd b = -dphi_incident(i, h);
+        rhs(ii, nm + h) =
+            sym ? 0.5 * (b + (p == 0 ? 1.0 : -1.0) * -dphi_incident(mirror_[i], h)) : b;
+      }
+    }
+    double rc = 0.0;
+    const MatrixXcd part = P[p] * solve_refined(A[p], rhs, rc);  // rep_body_ x (nm + nh)
+    rcond = std::min(rcond, rc);
+    const double s = p == 0 ? 1.0 : -1.0;  // the mirror's value: ±
+    for (Eigen::Index ii = 0; ii < rep_body_; ++ii) {
+      const Eigen::Index i = rep_[ii];
+      for (Eigen::Index c = 0; c < nm; ++c) {
+        phi(i, modes[p][c]) = part(ii, c);
+        if (sym) phi(mirror_[i], modes[p][c]) = s * part(ii, c);
+      }
+      for (Eigen::Index h = 0; h < nh; ++h) {
+        phi(i, 6 + h) += part(ii, nm + h);
+        if (sym) phi(mirror_[i], 6 + h) += s * part(ii, nm + h);
+      }
+    }
+  }
 
   FrequencyResult r;
   r.omega = omega;
@@ -338,6 +523,7 @@ FrequencyResult BemBody::solve(double omega, std::span<const double> headings) c
   r.added_mass = f.real();
   r.damping = -omega * f.imag();
   r.radiation_potential = phi.leftCols(6);
+  r.reciprocal_condition = rcond;
   const cd iwr(0.0, omega * rho);
   for (Eigen::Index h = 0; h < nh; ++h) {
     r.heading_rad.push_back(headings[h]);

@@ -24,6 +24,16 @@
 // Complex amplitudes per unit wave amplitude (N/m, N·m/m), phase relative to the crest at
 // the origin, in the mesh frame.
 //
+// Port–starboard symmetry: when every panel (body and lid) has a distinct mirror image in
+// y = 0 (vertices within `symmetry_tolerance` of the length scale), the N unknowns split
+// into two independent systems of N/2 on the port half (centroid y > 0): with m(k) the
+// mirror of panel k, the symmetric system has influence A(i, k) + A(i, m(k)) and the
+// antisymmetric one A(i, k) − A(i, m(k)). Modes 1, 3, 5 (surge, heave, pitch: n_j even in
+// y) are symmetric, 2, 4, 6 antisymmetric; the diffraction right-hand side b is split into
+// (b_i ± b_m(i))/2 and the two solutions added back. Half the Green-function evaluations
+// and a quarter of the LU work; the results equal the full solve to round-off (tested).
+// Otherwise (or with `use_symmetry` off) the full system is solved.
+//
 // Irregular frequencies: the plain source formulation fails near the eigenfrequencies of
 // the interior problem (ψ = 0 on the body, the free-surface condition on the interior
 // waterplane). With `irregular_frequency_lid` the source distribution is extended
@@ -58,19 +68,28 @@ struct BemOptions {
   /// frequencies (docs/bem.md: hemisphere surge B at Ka = 1, 420 panels: −4.2% with the
   /// lid, −0.5% without).
   bool irregular_frequency_lid = false;
+  /// Split into symmetric and antisymmetric half systems when the mesh is y-symmetric.
+  bool use_symmetry = true;
+  /// Mirror-vertex match tolerance, as a fraction of the mesh's bounding-box diagonal.
+  double symmetry_tolerance = 1e-6;
 };
 
 /// One frequency.
 struct FrequencyResult {
-  double omega = 0.0;        ///< rad/s
-  double wave_number = 0.0;  ///< K = ω²/g, 1/m
-  Matrix6d added_mass = Matrix6d::Zero();  ///< kg, kg·m, kg·m², about x_R, mesh frame
-  Matrix6d damping = Matrix6d::Zero();     ///< kg/s, kg·m/s, kg·m²/s
-  std::vector<double> heading_rad;          ///< β per excitation entry
-  std::vector<Vector6cd> froude_krylov;     ///< per heading
-  std::vector<Vector6cd> diffraction;       ///< per heading, direct (φ_D solved)
+  double omega = 0.0;                          ///< rad/s
+  double wave_number = 0.0;                    ///< K = ω²/g, 1/m
+  Matrix6d added_mass = Matrix6d::Zero();      ///< kg, kg·m, kg·m², about x_R, mesh frame
+  Matrix6d damping = Matrix6d::Zero();         ///< kg/s, kg·m/s, kg·m²/s
+  std::vector<double> heading_rad;             ///< β per excitation entry
+  std::vector<Vector6cd> froude_krylov;        ///< per heading
+  std::vector<Vector6cd> diffraction;          ///< per heading, direct (φ_D solved)
   std::vector<Vector6cd> diffraction_haskind;  ///< per heading, from the radiation potentials
-  Eigen::MatrixXcd radiation_potential;     ///< panels x 6, φ_j at the centroids (m²/s per m/s)
+  Eigen::MatrixXcd radiation_potential;  ///< panels x 6, φ_j at the centroids (m²/s per m/s)
+  /// Estimated reciprocal condition number (1-norm, Eigen's PartialPivLU::rcond) of the
+  /// system matrix, the smaller of the two halves when symmetric. It drops sharply at the
+  /// irregular frequencies of the plain source method (docs/bem.md), which is how the
+  /// database flags them.
+  double reciprocal_condition = 0.0;
 };
 
 /// A wetted surface prepared for any number of frequencies: panels, curvature and the
@@ -82,7 +101,8 @@ class BemBody {
   /// no lid (as for solve_rankine_radiation). Internal and zero-area triangles skipped.
   /// `reference_point`: x_R, m, mesh frame. Throws std::invalid_argument listing every
   /// problem.
-  BemBody(const Mesh& wetted, const Eigen::Vector3d& reference_point, const BemOptions& options = {});
+  BemBody(const Mesh& wetted, const Eigen::Vector3d& reference_point,
+          const BemOptions& options = {});
 
   /// Radiation at ω (rad/s, > 0) and, for each heading β (rad), Froude–Krylov and
   /// diffraction forces. Deterministic.
@@ -93,6 +113,8 @@ class BemBody {
   const BemOptions& options() const { return options_; }
   const std::vector<SourcePanel>& panels() const { return panels_; }  ///< body, then lid
   const Eigen::Vector3d& reference_point() const { return reference_point_; }
+  /// True if the solve uses port–starboard symmetry (see above).
+  bool symmetric() const { return !mirror_.empty(); }
 
  private:
   BemOptions options_;
@@ -101,9 +123,15 @@ class BemBody {
   std::size_t body_count_ = 0;
   std::vector<double> curvature_;
   double length_scale_ = 0.0;
-  // Rankine parts (direct + rigid-wall image) at the body centroids: normal velocity and
-  // potential (N_body x N), N = body + lid panels.
-  Eigen::MatrixXd rankine_k_, rankine_p_;
+  // The unknowns solved for: every panel, or the port half when symmetric (body panels
+  // first, then lid panels); mirror_[k] is the mirror panel of k (empty: no symmetry).
+  std::vector<Eigen::Index> rep_;
+  Eigen::Index rep_body_ = 0;
+  std::vector<Eigen::Index> mirror_;
+  // Rankine parts (direct + rigid-wall image) per parity (0: symmetric or the full
+  // system, 1: antisymmetric): normal velocity at every unknown's centroid (rows: rep_,
+  // lid rows ∂/∂z), M x M, and potential at the body unknowns, M_body x M.
+  Eigen::MatrixXd rankine_k_[2], rankine_p_[2];
   Eigen::MatrixXd normals_;  ///< N_body x 6 generalised normals
   Eigen::VectorXd area_;     ///< N_body
 };
@@ -117,6 +145,7 @@ std::vector<SourcePanel> waterplane_lid(const std::vector<SourcePanel>& body, do
 /// Solves at each ω on `threads` threads (one frequency per task, results in input order,
 /// identical for any thread count).
 std::vector<FrequencyResult> solve_frequencies(const BemBody& body, std::span<const double> omegas,
-                                               std::span<const double> headings_rad, int threads = 1);
+                                               std::span<const double> headings_rad,
+                                               int threads = 1);
 
 }  // namespace broach::radiation

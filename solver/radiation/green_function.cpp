@@ -173,33 +173,15 @@ constexpr int coarse_steps = 480;
 constexpr int grid_n = fine_steps + coarse_steps + 1;
 constexpr double far_rho = 25.0;
 
-double grid_node(int i) {
-  return i <= fine_steps ? fine_h * i : 2.0 + coarse_h * (i - fine_steps);
-}
-int grid_cell(double v) {
-  const int i = v < 2.0 ? static_cast<int>(v / fine_h)
-                        : fine_steps + static_cast<int>((v - 2.0) / coarse_h);
-  return std::clamp(i, 0, grid_n - 2);
-}
-
-/// Cubic Lagrange weights at v over the 4 nodes from `first`.
-void lagrange4(const double* nodes, double v, double* w) {
-  for (int a = 0; a < 4; ++a) {
-    double l = 1.0;
-    for (int b = 0; b < 4; ++b)
-      if (b != a) l *= (v - nodes[b]) / (nodes[a] - nodes[b]);
-    w[a] = l;
-  }
-}
-
+double grid_node(int i) { return i <= fine_steps ? fine_h * i : 2.0 + coarse_h * (i - fine_steps); }
 /// 1D tables of J0, J1 (0 ≤ x ≤ 400) and Y0, Y1 (1 ≤ x ≤ 400), step 0.02.
 constexpr double bessel_h = 0.02;
 constexpr double bessel_max = 400.0;
 constexpr double neumann_min = 1.0;
 
 struct Tables {
-  std::vector<double> node;      // grid_n
-  std::vector<double> t0, t1;    // grid_n x grid_n, [ix * grid_n + iy]
+  std::vector<double> node;    // grid_n
+  std::vector<double> t0, t1;  // grid_n x grid_n, [ix * grid_n + iy]
   std::vector<double> j0, j1, y0, y1;
   int bessel_n = 0;
 
@@ -254,8 +236,12 @@ struct Tables {
                  w2 = -u * (u - 1) * (u - 3) / 2.0, w3 = u * (u - 1) * (u - 2) / 6.0;
     return w0 * f[i] + w1 * f[i + 1] + w2 * f[i + 2] + w3 * f[i + 3];
   }
-  double J0(double x) const { return x < bessel_max - 1 ? interp1(j0, x) : std::cyl_bessel_j(0.0, x); }
-  double J1(double x) const { return x < bessel_max - 1 ? interp1(j1, x) : std::cyl_bessel_j(1.0, x); }
+  double J0(double x) const {
+    return x < bessel_max - 1 ? interp1(j0, x) : std::cyl_bessel_j(0.0, x);
+  }
+  double J1(double x) const {
+    return x < bessel_max - 1 ? interp1(j1, x) : std::cyl_bessel_j(1.0, x);
+  }
   double Y0(double x) const {
     return (x >= neumann_min && x < bessel_max - 1) ? interp1(y0, x) : std::cyl_neumann(0.0, x);
   }
@@ -263,12 +249,32 @@ struct Tables {
     return (x >= neumann_min && x < bessel_max - 1) ? interp1(y1, x) : std::cyl_neumann(1.0, x);
   }
 
+  /// The 4-node stencil of v and its cubic Lagrange weights. The stencil stays inside one
+  /// uniform part of the grid (step 0.01 below 2, 0.05 above), so the weights have the
+  /// closed form of equally spaced nodes (no divisions; this is the hot path).
+  static int stencil(double v, double* w) {
+    int start;
+    double u;
+    if (v < 2.0) {
+      start = std::clamp(static_cast<int>(v * (1.0 / fine_h)) - 1, 0, fine_steps - 3);
+      u = v * (1.0 / fine_h) - start;
+    } else {
+      start = std::clamp(fine_steps + static_cast<int>((v - 2.0) * (1.0 / coarse_h)) - 1,
+                         fine_steps, grid_n - 4);
+      u = (v - 2.0) * (1.0 / coarse_h) - (start - fine_steps);
+    }
+    const double u1 = u - 1.0, u2 = u - 2.0, u3 = u - 3.0;
+    w[0] = -u1 * u2 * u3 * (1.0 / 6.0);
+    w[1] = u * u2 * u3 * 0.5;
+    w[2] = -u * u1 * u3 * 0.5;
+    w[3] = u * u1 * u2 * (1.0 / 6.0);
+    return start;
+  }
+
   std::array<double, 2> regular(double X, double Y) const {
-    const int cx = std::clamp(grid_cell(X) - 1, 0, grid_n - 4);
-    const int cy = std::clamp(grid_cell(Y) - 1, 0, grid_n - 4);
     double wx[4], wy[4];
-    lagrange4(&node[cx], X, wx);
-    lagrange4(&node[cy], Y, wy);
+    const int cx = stencil(X, wx);
+    const int cy = stencil(Y, wy);
     double a = 0.0, b = 0.0;
     for (int i = 0; i < 4; ++i) {
       const std::size_t row = static_cast<std::size_t>(cx + i) * grid_n + cy;
@@ -293,10 +299,10 @@ const Tables& tables() {
 /// (X/ρ²) Σ n! P′_{n+1}(c)/ρ^{n+1}, c = Y/ρ, truncated at the smallest term.
 WaveTerm far_field(double X, double Y, double rho, const Tables* t) {
   const double c = Y / rho;
-  double p_prev = 1.0, p = c;          // P_0, P_1
-  double dp_prev = 0.0, dp = 1.0;      // P′_0, P′_1
-  double a = 1.0 / rho;                // n!/ρ^{n+1}
-  double s = a * 1.0, sx = a * dp;     // n = 0 terms: P_0, P′_1
+  double p_prev = 1.0, p = c;       // P_0, P_1
+  double dp_prev = 0.0, dp = 1.0;   // P′_0, P′_1
+  double a = 1.0 / rho;             // n!/ρ^{n+1}
+  double s = a * 1.0, sx = a * dp;  // n = 0 terms: P_0, P′_1
   for (int n = 1; n < 200; ++n) {
     const double a_next = a * n / rho;
     if (a_next > a || a_next < 1e-18 * s) break;
@@ -339,7 +345,8 @@ WaveTerm far_field(double X, double Y, double rho, const Tables* t) {
 }
 
 void check_xy(double X, double Y) {
-  if (!(X >= 0.0) || !(Y >= 0.0) || !std::isfinite(X) || !std::isfinite(Y) || (X == 0.0 && Y == 0.0))
+  if (!(X >= 0.0) || !(Y >= 0.0) || !std::isfinite(X) || !std::isfinite(Y) ||
+      (X == 0.0 && Y == 0.0))
     throw std::invalid_argument("free-surface Green function: need X >= 0, Y >= 0, not both 0");
 }
 
@@ -357,7 +364,7 @@ WaveTerm wave_term_direct(double X, double Y) {
 WaveTerm wave_term(double X, double Y) {
   check_xy(X, Y);
   const Tables& t = tables();
-  const double rho = std::hypot(X, Y);
+  const double rho = std::sqrt(X * X + Y * Y);
   if (rho >= far_rho) return far_field(X, Y, rho, &t);
   const auto r = t.regular(X, Y);
   return assemble(X, Y, rho, r[0], r[1], t.J0(X), t.J1(X));
@@ -366,7 +373,7 @@ WaveTerm wave_term(double X, double Y) {
 GreenValue free_surface_green_wave_part(const Eigen::Vector3d& x, const Eigen::Vector3d& xi,
                                         double K) {
   const double dx = x.x() - xi.x(), dy = x.y() - xi.y();
-  const double R = std::hypot(dx, dy);
+  const double R = std::sqrt(dx * dx + dy * dy);
   const double X = K * R, Y = std::max(0.0, -K * (x.z() + xi.z()));
   const WaveTerm w = wave_term(X, Y);
   GreenValue g;

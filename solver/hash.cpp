@@ -1,9 +1,9 @@
-#include "sweep/hash.hpp"
+#include "solver/hash.hpp"
 
 #include <charconv>
 #include <cstdio>
 
-namespace broach::sweep {
+namespace broach {
 
 std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h) {
   for (unsigned char c : bytes) {
@@ -25,4 +25,4 @@ std::string exact_text(double v) {
   return std::string(buf, r.ptr);
 }
 
-}  // namespace broach::sweep
+}  // namespace broach
