@@ -7,9 +7,9 @@ RunWorkspace::RunWorkspace(const Craft& craft) {
   for (const auto& f : craft.forces) forces.push_back(f->make_workspace());
 }
 
-Wrench total_wrench(const Craft& craft, RunWorkspace& ws, double t, const MotionState& s,
-                    const Controls& u, const RegularWave* wave, double reference_speed,
-                    std::vector<Wrench>* per_model) {
+namespace {
+ForceInput make_input(double t, const MotionState& s, const Controls& u, const RegularWave* wave,
+                      double reference_speed, SharedEvaluation* shared) {
   ForceInput in;
   in.t_s = t;
   in.state = &s;
@@ -17,8 +17,22 @@ Wrench total_wrench(const Craft& craft, RunWorkspace& ws, double t, const Motion
   in.controls = &u;
   in.wave = wave;
   in.reference_speed_mps = reference_speed;
+  in.shared = shared;
+  return in;
+}
+}  // namespace
+
+void end_step(const Craft& craft, RunWorkspace& ws, double t, const MotionState& s, const Controls& u,
+              const RegularWave* wave, double reference_speed) {
+  const ForceInput in = make_input(t, s, u, wave, reference_speed, &ws.shared);
+  for (std::size_t i = 0; i < craft.forces.size(); ++i) craft.forces[i]->end_step(in, ws.forces[i].get());
+}
+
+Wrench total_wrench(const Craft& craft, RunWorkspace& ws, double t, const MotionState& s,
+                    const Controls& u, const RegularWave* wave, double reference_speed,
+                    std::vector<Wrench>* per_model) {
   ws.shared = SharedEvaluation{};
-  in.shared = &ws.shared;
+  const ForceInput in = make_input(t, s, u, wave, reference_speed, &ws.shared);
   // Weight: m g along +z_e (down).
   Wrench total;
   total.force_b = in.R_eb.transpose() * Eigen::Vector3d(0, 0, craft.body.mass_kg * craft.g_m_s2);

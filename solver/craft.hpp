@@ -41,4 +41,9 @@ Wrench total_wrench(const Craft& craft, RunWorkspace& ws, double t, const Motion
                     const Controls& u, const RegularWave* wave, double reference_speed,
                     std::vector<Wrench>* per_model = nullptr);
 
+/// Tells every model that the state `s` at time t is accepted (t = 0 and after each
+/// integrator step): models with memory record it (ForceModel::end_step).
+void end_step(const Craft& craft, RunWorkspace& ws, double t, const MotionState& s, const Controls& u,
+              const RegularWave* wave, double reference_speed);
+
 }  // namespace broach

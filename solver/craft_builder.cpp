@@ -1,10 +1,13 @@
 #include "solver/craft_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <thread>
 
 #include "solver/forces/corrections.hpp"
 #include "solver/forces/crossflow_drag.hpp"
+#include "solver/forces/cummins_radiation.hpp"
 #include "solver/forces/froude_krylov.hpp"
 #include "solver/forces/manoeuvring.hpp"
 #include "solver/forces/roll_damping.hpp"
@@ -14,6 +17,7 @@
 #include "solver/forces/waterjet.hpp"
 #include "solver/geometry/wetted_surface.hpp"
 #include "solver/json_reader.hpp"
+#include "solver/radiation/frequency_domain.hpp"
 #include "solver/radiation/rankine_added_mass.hpp"
 
 namespace broach {
@@ -41,13 +45,20 @@ AutopilotConfig parse_autopilot(const nlohmann::json& j, InputIssues& issues) {
 }
 
 struct RadiationSettings {
+  bool convolution = false;  ///< "model": "constant" (default) or "convolution"
   AddedMassLimit limit = AddedMassLimit::mixed;
   RadiationDampingConfig damping;
+  CumminsRadiationConfig cummins;
 };
 
 RadiationSettings parse_radiation(const nlohmann::json& j, InputIssues& issues) {
   RadiationSettings s;
   JsonReader r(j, "/radiation", issues);
+  s.convolution = r.choice_or("model", "constant", {"constant", "convolution"}) == "convolution";
+  if (s.convolution) {
+    s.cummins = parse_cummins_radiation_config(r);  // also rejects unknown keys
+    return s;
+  }
   const std::string lim =
       r.choice_or("added_mass", "mixed", {"zero_frequency", "infinite_frequency", "mixed"});
   s.limit = lim == "zero_frequency"       ? AddedMassLimit::zero_frequency
@@ -81,6 +92,43 @@ Matrix6d added_mass_at_rest(const CraftModel& m, const Equilibrium& rest, double
   for (int i : horizontal)
     for (int j : horizontal) A(i, j) = A0(i, j);
   return A;
+}
+
+// The hydrodynamic database of the mean wetted surface at rest, about G, in the BEM mesh
+// frame (the water frame w of the rest pose: x fwd, y port, z up), at the configured
+// frequencies and headings; the ω → 0 and ω → ∞ limits from the Rankine solver on the same
+// mesh. solve_frequencies is deterministic for any thread count.
+radiation::HydroDatabase rest_database(const CraftModel& m, const Equilibrium& rest, const Environment& env,
+                                       const CumminsRadiationConfig& cfg) {
+  const Eigen::Isometry3d X_wh = rest.pose.X_wh();
+  const Mesh wet = wetted_mesh(m.mesh_h, X_wh);
+  const Eigen::Vector3d G_w = X_wh * m.G_h;
+  radiation::BemOptions o;
+  o.rho = env.rho_kg_m3;
+  o.g = env.g_m_s2;
+  const radiation::BemBody body(wet, G_w, o);
+  radiation::HydroDatabase db;
+  db.rho_kg_m3 = env.rho_kg_m3;
+  db.g_m_s2 = env.g_m_s2;
+  db.reference_point_m = G_w;
+  db.panel_count = body.panel_count();
+  for (int i = 0; i < cfg.omega_count; ++i)
+    db.omega_rad_s.push_back(cfg.omega_from_rad_s +
+                             (cfg.omega_to_rad_s - cfg.omega_from_rad_s) * i / (cfg.omega_count - 1));
+  for (double h : cfg.heading_deg) db.heading_rad.push_back(h * deg);
+  std::sort(db.heading_rad.begin(), db.heading_rad.end());
+  const int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 2u));
+  const auto res = radiation::solve_frequencies(body, db.omega_rad_s, db.heading_rad, threads);
+  for (const auto& f : res) {
+    db.added_mass.push_back(f.added_mass);
+    db.damping.push_back(f.damping);
+    db.froude_krylov.push_back(f.froude_krylov);
+    db.diffraction.push_back(f.diffraction);
+  }
+  using radiation::FreeSurfaceImage;
+  db.added_mass_zero = radiation::rankine_added_mass(wet, G_w, env.rho_kg_m3, FreeSurfaceImage::rigid_wall);
+  db.added_mass_infinite = radiation::rankine_added_mass(wet, G_w, env.rho_kg_m3, FreeSurfaceImage::zero_potential);
+  return db;
 }
 }  // namespace
 
@@ -140,7 +188,8 @@ BuiltCraft build_craft_model(const Case& c, const std::string& variant_name, con
   const Eigen::Matrix3d S = Eigen::Vector3d(1, -1, -1).asDiagonal();
   craft.body.mass_kg = m.mass_kg;
   craft.body.inertia_G_b = S * m.inertia_G_h * S;
-  craft.body.added_mass_b = added_mass_at_rest(m, g.rest, env.rho_kg_m3, radiation.limit);
+  const Matrix6d A_rest = added_mass_at_rest(m, g.rest, env.rho_kg_m3, radiation.limit);
+  craft.body.added_mass_b = A_rest;
 
   // Force models, in evaluation order (the Froude-Krylov model first: it measures the
   // instantaneous wetted surface for the friction model).
@@ -162,7 +211,19 @@ BuiltCraft build_craft_model(const Case& c, const std::string& variant_name, con
                                   rho_g * g.volume_m3 * g.rest.GM_L_m);
   const Matrix6d M = craft.body.total_mass();
   const Eigen::Vector3d mass_diag(M(2, 2), M(3, 3), M(4, 4));
-  craft.forces.push_back(std::make_unique<RadiationDamping>(radiation.damping, stiffness, mass_diag));
+  if (radiation.convolution) {
+    // Cummins: A∞ of heave, roll, pitch on the left-hand side (replacing the Rankine limits
+    // of that block), the memory, speed terms and diffraction as a force (cummins_radiation.hpp).
+    auto cummins = std::make_unique<CumminsRadiation>(rest_database(m, g.rest, env, radiation.cummins),
+                                                      radiation.cummins);
+    const int hrp[3] = {2, 3, 4};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        craft.body.added_mass_b(hrp[i], hrp[j]) += cummins->added_mass_infinite_b()(i, j) - A_rest(hrp[i], hrp[j]);
+    craft.forces.push_back(std::move(cummins));
+  } else {
+    craft.forces.push_back(std::make_unique<RadiationDamping>(radiation.damping, stiffness, mass_diag));
+  }
   craft.forces.push_back(std::make_unique<CalmWaterResistance>(g, env, resistance));
   craft.forces.push_back(std::make_unique<Waterjet>(g, env, waterjet));
   craft.forces.push_back(std::move(hull_model));

@@ -173,6 +173,13 @@ RunResult simulate(const Craft& craft, const RunConditions& cond, const RunSetti
   std::vector<Wrench> per;
   const double runaway_speed = 10 * std::max(cond.speed_mps, 1.0) + 20;
   res.trace.rows.reserve(n_steps / std::max(1, settings.trace_every) + 2);
+  // Models with memory record the accepted states (t = 0 here, then after each step).
+  auto accept = [&](double ta, const State12& ya) {
+    RegularWave w = wave;
+    w.amplitude_scale = ramp_factor(ta, t_ramp);
+    end_step(craft, ws, ta, unpack(ya), controls, has_wave ? &w : nullptr, cond.speed_mps);
+  };
+  accept(t, y);
   for (long step = 0; step <= n_steps; ++step) {
     if (step > 0) steer(y);
     const State12 k1 = deriv(t, y, &acc, &per);
@@ -195,6 +202,7 @@ RunResult simulate(const Craft& craft, const RunConditions& cond, const RunSetti
       res.message = m.str();
       return res;
     }
+    accept(t, y);
     if (std::abs(y(3)) > settings.capsize_roll_rad) {
       deriv(t, y, &acc, &per);
       record(t, y, acc, per);

@@ -45,6 +45,9 @@ class ForceModel {
   virtual std::string_view name() const = 0;
   virtual std::unique_ptr<ForceWorkspace> make_workspace() const { return nullptr; }
   virtual Wrench evaluate(const ForceInput& in, ForceWorkspace* ws) const = 0;
+  /// Called by the integrator with the state at t = 0 and after each accepted step (never
+  /// at the intermediate stages): models with memory record their history in `ws` here.
+  virtual void end_step(const ForceInput& /*in*/, ForceWorkspace* /*ws*/) const {}
 };
 
 }  // namespace broach
