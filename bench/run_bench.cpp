@@ -20,7 +20,8 @@ struct Setup {
   CalmWaterState calm;
   RunConditions cond;
   Setup()
-      : built(build_craft_model(load_case(BROACH_SOURCE_DIR "/cases/knrm-concept2/case.json"), "bare")) {
+      : built(build_craft_model(load_case(BROACH_SOURCE_DIR "/cases/knrm-concept2/case.json"),
+                                "bare")) {
     calm = calm_water_equilibrium(built.craft, 0.4, -built.geometry.zG_above_water_m,
                                   built.geometry.rest.pose.trim_rad);
     cond = free_sailing_conditions(built.craft, calm, 0.06, 1.2, 20 * std::numbers::pi / 180);
@@ -45,6 +46,37 @@ void BM_FreeSailingRun100s(benchmark::State& state) {
       benchmark::Counter(100.0 * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_FreeSailingRun100s)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The same run with convolution radiation ("radiation": {"model": "convolution"}, the
+// default database: 30 frequencies 0.2-6 rad/s, 13 headings; cummins_radiation.hpp). The
+// database is computed once when the craft is built, outside the timing.
+struct ConvolutionSetup {
+  BuiltCraft built;
+  CalmWaterState calm;
+  RunConditions cond;
+  static Case convolution_case() {
+    Case c = load_case(BROACH_SOURCE_DIR "/cases/knrm-concept2/case.json");
+    c.pending["radiation"] = nlohmann::json{{"model", "convolution"}};
+    return c;
+  }
+  ConvolutionSetup() : built(build_craft_model(convolution_case(), "bare")) {
+    calm = calm_water_equilibrium(built.craft, 0.4, -built.geometry.zG_above_water_m,
+                                  built.geometry.rest.pose.trim_rad);
+    cond = free_sailing_conditions(built.craft, calm, 0.06, 1.2, 20 * std::numbers::pi / 180);
+  }
+};
+
+void BM_FreeSailingRun100sConvolution(benchmark::State& state) {
+  static ConvolutionSetup s;
+  long steps = 0;
+  for (auto _ : state) {
+    const RunResult r = simulate(s.built.craft, s.cond, RunSettings{});
+    steps = r.steps;
+    benchmark::DoNotOptimize(r.trace.rows.data());
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+}
+BENCHMARK(BM_FreeSailingRun100sConvolution)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // One evaluation of each force model at a representative instant of that run (the craft
 // on the wave front at the calm-water attitude), in ns; the run makes 4 per step.
