@@ -32,18 +32,22 @@ Setup& setup() {
   return s;
 }
 
-// The whole run: Fr 0.40, H/lambda 0.06, lambda/L 1.2, heading 20 deg, 100 s.
-void BM_FreeSailingRun100s(benchmark::State& state) {
-  Setup& s = setup();
+// Runs `craft` for 100 s per iteration and reports the steps and the real-time factor.
+void run_100s(benchmark::State& state, const Craft& craft, const RunConditions& cond) {
   long steps = 0;
   for (auto _ : state) {
-    const RunResult r = simulate(s.built.craft, s.cond, RunSettings{});
+    const RunResult r = simulate(craft, cond, RunSettings{});
     steps = r.steps;
     benchmark::DoNotOptimize(r.trace.rows.data());
   }
   state.counters["steps"] = static_cast<double>(steps);
   state.counters["real_time_factor"] =
       benchmark::Counter(100.0 * state.iterations(), benchmark::Counter::kIsRate);
+}
+
+// The whole run: Fr 0.40, H/lambda 0.06, lambda/L 1.2, heading 20 deg, 100 s.
+void BM_FreeSailingRun100s(benchmark::State& state) {
+  run_100s(state, setup().built.craft, setup().cond);
 }
 BENCHMARK(BM_FreeSailingRun100s)->Unit(benchmark::kMillisecond)->Iterations(3);
 
@@ -68,13 +72,7 @@ struct ConvolutionSetup {
 
 void BM_FreeSailingRun100sConvolution(benchmark::State& state) {
   static ConvolutionSetup s;
-  long steps = 0;
-  for (auto _ : state) {
-    const RunResult r = simulate(s.built.craft, s.cond, RunSettings{});
-    steps = r.steps;
-    benchmark::DoNotOptimize(r.trace.rows.data());
-  }
-  state.counters["steps"] = static_cast<double>(steps);
+  run_100s(state, s.built.craft, s.cond);
 }
 BENCHMARK(BM_FreeSailingRun100sConvolution)->Unit(benchmark::kMillisecond)->Iterations(3);
 
