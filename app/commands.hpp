@@ -18,5 +18,6 @@ void add_gap_command(CLI::App& app);
 void add_classify_command(CLI::App& app);
 void add_maps_command(CLI::App& app);
 void add_compare_command(CLI::App& app);
+void add_bem_command(CLI::App& app);
 
 }  // namespace broach::app

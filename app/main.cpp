@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   broach::app::add_classify_command(app);
   broach::app::add_maps_command(app);
   broach::app::add_compare_command(app);
+  broach::app::add_bem_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <limits>
 
+#include "sweep/hdf5_io.hpp"
 #include "sweep/lock.hpp"
 
 namespace broach::sweep {
@@ -18,58 +19,14 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-[[noreturn]] void fail(const std::string& what) {
-  const int err = errno;
-  H5Eclear2(H5E_DEFAULT);
-  const bool full = err == ENOSPC || err == EDQUOT;
-  std::string msg = what;
-  if (full)
-    msg += ": disk full (No space left on device)";
-  else if (err != 0)
-    msg += std::string(": ") + std::strerror(err);
-  throw StoreError(msg, full);
-}
-
-/// An HDF5 identifier closed with its own function at scope exit.
-class H5Handle {
- public:
-  H5Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  H5Handle(const H5Handle&) = delete;
-  H5Handle& operator=(const H5Handle&) = delete;
-  H5Handle(H5Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
-  ~H5Handle() {
-    if (id_ >= 0) close_(id_);
-  }
-  /// Closes now and reports failure (a file's close is where buffered writes fail).
-  void close_checked(const std::string& what) {
-    if (id_ < 0) return;
-    errno = 0;
-    const herr_t r = close_(id_);
-    id_ = -1;
-    if (r < 0) fail(what);
-  }
-  operator hid_t() const { return id_; }
-  bool ok() const { return id_ >= 0; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
-
+// The sweep's HDF5 helpers (hdf5_io.hpp), under the names this file uses.
+using h5::fail;
+using H5Handle = h5::Id;
 H5Handle must(hid_t id, herr_t (*close)(hid_t), const std::string& what) {
-  if (id < 0) fail(what);
-  return H5Handle(id, close);
+  return h5::checked(id, close, what);
 }
-void must(herr_t r, const std::string& what) {
-  if (r < 0) fail(what);
-}
-
-H5Handle vlen_string() {
-  H5Handle t(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(t, H5T_VARIABLE);
-  H5Tset_cset(t, H5T_CSET_UTF8);
-  return t;
-}
+void must(herr_t r, const std::string& what) { h5::check(r, what); }
+H5Handle vlen_string() { return h5::string_type(); }
 
 // ---- columns ----------------------------------------------------------------------------
 

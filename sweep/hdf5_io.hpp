@@ -1,0 +1,101 @@
+#pragma once
+// Small HDF5 helpers shared by the sweep's results store (store.cpp) and the hydrodynamic
+// database files (hydro_database_store.cpp): identifiers closed at scope exit, scalar
+// attributes, string and number datasets, and the durable commit (fsync + rename). Every
+// failure throws StoreError (disk full told apart), with HDF5's own message.
+#include <hdf5.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sweep/store.hpp"
+
+namespace broach::sweep::h5 {
+
+/// Throws StoreError for `what`, with errno's and HDF5's explanation.
+[[noreturn]] void fail(const std::string& what);
+
+/// Closes an HDF5 identifier with the right function when it goes out of scope.
+class Id {
+ public:
+  Id() = default;
+  Id(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  Id(const Id&) = delete;
+  Id& operator=(const Id&) = delete;
+  Id(Id&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+  ~Id() { reset(); }
+  void reset() {
+    if (id_ >= 0 && close_) close_(id_);
+    id_ = -1;
+  }
+  /// Closes now and reports failure (a file's close is where buffered writes fail).
+  void close_checked(const std::string& what) {
+    if (id_ < 0) return;
+    errno = 0;
+    const herr_t r = close_(id_);
+    id_ = -1;
+    if (r < 0) fail(what);
+  }
+  operator hid_t() const { return id_; }
+  bool ok() const { return id_ >= 0; }
+
+ private:
+  hid_t id_ = -1;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+Id checked(hid_t id, herr_t (*close)(hid_t), const std::string& what);
+void check(herr_t r, const std::string& what);
+Id string_type();  ///< variable-length UTF-8
+
+void attr_string(hid_t obj, const char* name, const std::string& value);
+void attr_double(hid_t obj, const char* name, double v);
+void attr_int(hid_t obj, const char* name, long long v);
+std::optional<std::string> get_attr_string(hid_t obj, const char* name);
+double get_attr_double(hid_t obj, const char* name, double fallback = 0);
+long long get_attr_int(hid_t obj, const char* name, long long fallback = 0);
+
+void dataset_string(hid_t loc, const char* name, const std::string& value);
+std::string read_dataset_string(hid_t loc, const char* name);  ///< empty if absent
+void column_strings(hid_t loc, const char* name, const std::vector<std::string>& v);
+std::vector<std::string> read_strings(hid_t loc, const char* name);
+
+/// A 1-D dataset of numbers (file type e.g. H5T_IEEE_F64LE, memory type H5T_NATIVE_DOUBLE).
+template <class T>
+void column_numbers(hid_t loc, const char* name, const std::vector<T>& v, hid_t file_type,
+                    hid_t mem_type) {
+  const hsize_t n = v.size();
+  Id space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  Id d = checked(H5Dcreate2(loc, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                 H5Dclose, std::string("creating column ") + name);
+  if (n)
+    check(H5Dwrite(d, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
+          std::string("writing column ") + name);
+}
+/// Every number of a dataset of any shape, in storage order (empty if absent).
+template <class T>
+std::vector<T> read_numbers(hid_t loc, const char* name, hid_t mem_type) {
+  std::vector<T> out;
+  if (H5Lexists(loc, name, H5P_DEFAULT) <= 0) return out;
+  Id d(H5Dopen2(loc, name, H5P_DEFAULT), H5Dclose);
+  Id space(H5Dget_space(d), H5Sclose);
+  out.resize(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+  if (!out.empty() && H5Dread(d, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+    fail(std::string("reading ") + name);
+  return out;
+}
+
+/// An N-D dataset of doubles (row-major `data`, dims.size() dimensions) and its reverse:
+/// the values in storage order and the dimensions (empty vector if absent).
+void dataset_doubles(hid_t loc, const char* name, const std::vector<hsize_t>& dims,
+                     const double* data);
+std::vector<double> read_doubles(hid_t loc, const char* name, std::vector<hsize_t>& dims);
+
+void fsync_path(const std::filesystem::path& p, bool directory, const std::string& what);
+/// fsync `from`, rename it to `to` (atomic on POSIX), fsync the directory.
+void rename_durably(const std::filesystem::path& from, const std::filesystem::path& to);
+Id open_read(const std::filesystem::path& p);  ///< not ok() if it cannot be opened
+
+}  // namespace broach::sweep::h5

@@ -1,0 +1,212 @@
+#include "sweep/hydro_database_store.hpp"
+
+#include <unistd.h>
+
+#include <stdexcept>
+
+#include "solver/hash.hpp"
+#include "sweep/hdf5_io.hpp"
+
+namespace broach::sweep {
+namespace fs = std::filesystem;
+using radiation::HydroDatabase;
+using radiation::Matrix6d;
+using radiation::Vector6cd;
+using namespace h5;
+
+namespace {
+
+constexpr const char* kFormat = "broach-hydro-database";
+
+void write_matrices(hid_t f, const char* name, const std::vector<Matrix6d>& m) {
+  std::vector<double> v;
+  for (const Matrix6d& a : m)
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) v.push_back(a(i, j));  // row-major [n][i][j]
+  dataset_doubles(f, name, {m.size(), 6, 6}, v.data());
+}
+void write_matrix(hid_t f, const char* name, const Matrix6d& a) {
+  std::vector<double> v;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) v.push_back(a(i, j));
+  dataset_doubles(f, name, {6, 6}, v.data());
+}
+void write_excitation(hid_t f, const std::string& name,
+                      const std::vector<std::vector<Vector6cd>>& x, std::size_t nh) {
+  std::vector<double> re, im;
+  for (const auto& per_w : x)
+    for (const Vector6cd& v : per_w)
+      for (int i = 0; i < 6; ++i) {
+        re.push_back(v(i).real());
+        im.push_back(v(i).imag());
+      }
+  dataset_doubles(f, (name + "_re").c_str(), {x.size(), nh, 6}, re.data());
+  dataset_doubles(f, (name + "_im").c_str(), {x.size(), nh, 6}, im.data());
+}
+
+[[noreturn]] void not_a_database(const fs::path& p, const std::string& why) {
+  throw std::invalid_argument(p.string() + ": not a broach hydrodynamic database (" + why + ")");
+}
+
+std::vector<double> read_shaped(hid_t f, const fs::path& p, const char* name,
+                                const std::vector<hsize_t>& want) {
+  std::vector<hsize_t> dims;
+  std::vector<double> v = read_doubles(f, name, dims);
+  if (dims != want)
+    not_a_database(p, std::string("dataset ") + name + " missing or of the wrong shape");
+  return v;
+}
+
+std::string frequencies_hash(std::span<const double> omegas, std::span<const double> headings) {
+  std::string text = "omega";
+  for (double w : omegas) text += " " + exact_text(w);
+  text += " heading";
+  for (double h : headings) text += " " + exact_text(h);
+  return hex64(fnv1a64(text));
+}
+
+}  // namespace
+
+void write_hydro_database(const fs::path& path, const HydroDatabase& db) {
+  radiation::check_database_shape(db, path.string());
+  quiet_hdf5();
+  const fs::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
+  try {
+    errno = 0;
+    Id f = checked(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+                   "creating " + tmp.string());
+    attr_string(f, "format", kFormat);
+    attr_int(f, "format_version", 1);
+    attr_string(f, "hull_key", db.hull_key);
+    attr_string(f, "description", db.description);
+    attr_double(f, "rho_kg_m3", db.rho_kg_m3);
+    attr_double(f, "g_m_s2", db.g_m_s2);
+    attr_int(f, "panel_count", static_cast<long long>(db.panel_count));
+    column_numbers(f, "omega_rad_s", db.omega_rad_s, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE);
+    column_numbers(f, "heading_rad", db.heading_rad, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE);
+    const std::vector<double> ref(db.reference_point_m.data(), db.reference_point_m.data() + 3);
+    column_numbers(f, "reference_point_m", ref, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE);
+    write_matrices(f, "added_mass", db.added_mass);
+    write_matrices(f, "damping", db.damping);
+    write_matrix(f, "added_mass_zero", db.added_mass_zero);
+    write_matrix(f, "added_mass_infinite", db.added_mass_infinite);
+    write_excitation(f, "froude_krylov", db.froude_krylov, db.heading_rad.size());
+    write_excitation(f, "diffraction", db.diffraction, db.heading_rad.size());
+    column_numbers(f, "reciprocal_condition", db.reciprocal_condition, H5T_IEEE_F64LE,
+                   H5T_NATIVE_DOUBLE);
+    column_numbers(f, "irregular", db.irregular, H5T_STD_I32LE, H5T_NATIVE_INT);
+    f.close_checked("writing " + tmp.string());
+    rename_durably(tmp, path);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  }
+}
+
+HydroDatabase read_hydro_database(const fs::path& path) {
+  quiet_hdf5();
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw std::invalid_argument(path.string() + ": no such file");
+  Id f = open_read(path);
+  if (!f.ok()) {
+    H5Eclear2(H5E_DEFAULT);
+    not_a_database(path, "not a readable HDF5 file");
+  }
+  if (get_attr_string(f, "format").value_or("") != kFormat)
+    not_a_database(path, "format attribute");
+  HydroDatabase db;
+  db.hull_key = get_attr_string(f, "hull_key").value_or("");
+  db.description = get_attr_string(f, "description").value_or("");
+  db.rho_kg_m3 = get_attr_double(f, "rho_kg_m3");
+  db.g_m_s2 = get_attr_double(f, "g_m_s2");
+  db.panel_count = static_cast<std::size_t>(get_attr_int(f, "panel_count"));
+  db.omega_rad_s = read_numbers<double>(f, "omega_rad_s", H5T_NATIVE_DOUBLE);
+  db.heading_rad = read_numbers<double>(f, "heading_rad", H5T_NATIVE_DOUBLE);
+  const std::vector<double> ref = read_shaped(f, path, "reference_point_m", {3});
+  db.reference_point_m = Eigen::Vector3d(ref[0], ref[1], ref[2]);
+  const hsize_t n = db.omega_rad_s.size(), nh = db.heading_rad.size();
+  auto matrices = [&](const char* name) {
+    const std::vector<double> v = read_shaped(f, path, name, {n, 6, 6});
+    std::vector<Matrix6d> m(n);
+    for (hsize_t w = 0; w < n; ++w)
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) m[w](i, j) = v[(w * 6 + i) * 6 + j];
+    return m;
+  };
+  auto matrix = [&](const char* name) {
+    const std::vector<double> v = read_shaped(f, path, name, {6, 6});
+    Matrix6d m;
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) m(i, j) = v[i * 6 + j];
+    return m;
+  };
+  auto excitation = [&](const std::string& name) {
+    const std::vector<double> re = read_shaped(f, path, (name + "_re").c_str(), {n, nh, 6});
+    const std::vector<double> im = read_shaped(f, path, (name + "_im").c_str(), {n, nh, 6});
+    std::vector<std::vector<Vector6cd>> x(n, std::vector<Vector6cd>(nh));
+    for (hsize_t w = 0; w < n; ++w)
+      for (hsize_t h = 0; h < nh; ++h)
+        for (int i = 0; i < 6; ++i) {
+          const std::size_t k = (w * nh + h) * 6 + i;
+          x[w][h](i) = {re[k], im[k]};
+        }
+    return x;
+  };
+  db.added_mass = matrices("added_mass");
+  db.damping = matrices("damping");
+  db.added_mass_zero = matrix("added_mass_zero");
+  db.added_mass_infinite = matrix("added_mass_infinite");
+  db.froude_krylov = excitation("froude_krylov");
+  db.diffraction = excitation("diffraction");
+  db.reciprocal_condition = read_numbers<double>(f, "reciprocal_condition", H5T_NATIVE_DOUBLE);
+  db.irregular = read_numbers<int>(f, "irregular", H5T_NATIVE_INT);
+  radiation::check_database_shape(db, path.string());
+  return db;
+}
+
+fs::path hydro_database_cache_path(const fs::path& dir, const std::string& hull_key,
+                                   std::span<const double> omegas,
+                                   std::span<const double> headings) {
+  return dir / ("bem-" + hull_key + "-" + frequencies_hash(omegas, headings) + ".h5");
+}
+
+void check_database_frequencies(const HydroDatabase& db, std::span<const double> omegas,
+                                std::span<const double> headings, const std::string& what) {
+  const bool same_w =
+      std::equal(db.omega_rad_s.begin(), db.omega_rad_s.end(), omegas.begin(), omegas.end());
+  const bool same_h =
+      std::equal(db.heading_rad.begin(), db.heading_rad.end(), headings.begin(), headings.end());
+  if (same_w && same_h) return;
+  throw std::invalid_argument(
+      what + ": the hydrodynamic database holds other " + (same_w ? "headings" : "frequencies") +
+      " (" + std::to_string(db.omega_rad_s.size()) + " frequencies, " +
+      std::to_string(db.heading_rad.size()) + " headings; asked for " +
+      std::to_string(omegas.size()) + " and " + std::to_string(headings.size()) + ")");
+}
+
+HydroDatabase cached_hydro_database(const fs::path& dir, const std::string& hull_key,
+                                    std::span<const double> omegas,
+                                    std::span<const double> headings,
+                                    const std::function<HydroDatabase()>& build, bool* reused) {
+  const fs::path p = hydro_database_cache_path(dir, hull_key, omegas, headings);
+  std::error_code ec;
+  if (fs::exists(p, ec)) {
+    HydroDatabase db = read_hydro_database(p);
+    radiation::check_database_matches(db, hull_key, p.string());
+    check_database_frequencies(db, omegas, headings, p.string());
+    if (reused) *reused = true;
+    return db;
+  }
+  HydroDatabase db = build();
+  radiation::check_database_matches(db, hull_key, "the computed database");
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw StoreError("creating the database cache directory " + dir.string() + ": " + ec.message(),
+                     false);
+  write_hydro_database(p, db);
+  if (reused) *reused = false;
+  return db;
+}
+
+}  // namespace broach::sweep

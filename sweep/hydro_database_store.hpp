@@ -1,0 +1,45 @@
+#pragma once
+// The hydrodynamic database (solver/radiation/hydro_database.hpp) in an HDF5 file, and
+// the cache that computes it once per (hull, variant, mesh resolution, frequencies) and
+// reuses it. Layout (docs/bem.md): root attributes format = "broach-hydro-database",
+// format_version, hull_key, description, rho_kg_m3, g_m_s2, panel_count; datasets
+// omega_rad_s [n], heading_rad [h], reference_point_m [3], added_mass and damping
+// [n][6][6], added_mass_zero and added_mass_infinite [6][6], froude_krylov_re/_im and
+// diffraction_re/_im [n][h][6]. SI units, the database's frame (z up).
+#include <filesystem>
+#include <functional>
+#include <span>
+#include <string>
+
+#include "solver/radiation/hydro_database.hpp"
+
+namespace broach::sweep {
+
+/// Writes `db` to `path` through a temporary file, fsync'ed and renamed: either the whole
+/// file exists or none (no partial output). Throws StoreError.
+void write_hydro_database(const std::filesystem::path& path, const radiation::HydroDatabase& db);
+
+/// Reads a database written by write_hydro_database and checks its shape. Throws
+/// std::invalid_argument naming the file if it is not one (or is damaged).
+radiation::HydroDatabase read_hydro_database(const std::filesystem::path& path);
+
+/// The cache file of a hull key and a frequency/heading list: `dir`/bem-<hull_key>-<h>.h5
+/// with h a hash of the exact ω and β values.
+std::filesystem::path hydro_database_cache_path(const std::filesystem::path& dir,
+                                                const std::string& hull_key,
+                                                std::span<const double> omegas,
+                                                std::span<const double> headings);
+
+/// The database of `hull_key` at these ω and β: read from the cache in `dir` if present
+/// (and checked: hull key and frequencies must match, else std::invalid_argument), or
+/// computed by `build` and written there (the directory is created). `reused` tells which.
+radiation::HydroDatabase cached_hydro_database(
+    const std::filesystem::path& dir, const std::string& hull_key, std::span<const double> omegas,
+    std::span<const double> headings, const std::function<radiation::HydroDatabase()>& build,
+    bool* reused = nullptr);
+
+/// Throws std::invalid_argument unless `db` holds exactly these ω and β (exact values).
+void check_database_frequencies(const radiation::HydroDatabase& db, std::span<const double> omegas,
+                                std::span<const double> headings, const std::string& what);
+
+}  // namespace broach::sweep

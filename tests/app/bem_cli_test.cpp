@@ -1,0 +1,132 @@
+// `broach bem` end to end through the built executable: JSON in SI against the library,
+// the HDF5 database and WAMIT files, reuse of a matching database, and bad input (exit 2,
+// one message per problem, no output file).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_runner.hpp"
+#include "solver/bem_case.hpp"
+#include "solver/geometry/mesh_io.hpp"
+#include "solver/geometry/primitives.hpp"
+#include "solver/radiation/frequency_domain.hpp"
+
+namespace broach {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using testing::run_broach;
+
+const std::string kCase = BROACH_SOURCE_DIR "/cases/knrm-concept2/case.json";
+
+fs::path scratch() {
+  const fs::path d = fs::temp_directory_path() / ("broach_bem_cli_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+/// A hemisphere of radius 1 m, centre `c`, as a GDF file (60 panels), made triangle-
+/// symmetric about y = 0 so that the panel method uses the symmetry.
+std::string hemisphere_gdf(const std::string& name,
+                           const Eigen::Vector3d& c = Eigen::Vector3d::Zero()) {
+  const fs::path p = scratch() / name;
+  write_gdf(port_half_mirrored(primitives::hemisphere_wetted(1.0, c, 3, 12)), p.string());
+  return p.string();
+}
+
+// --mesh --json: A, B and the excitation are the library's (BemBody on the file's part
+// below z = 0, about the origin) in SI; ρ = 1025, g = 9.81 by default. Tolerance 1e-9
+// relative (the JSON prints 17 significant digits; the GDF round trip is exact).
+TEST(BemCli, MeshJsonIsTheLibrarysResultInSI) {
+  const std::string gdf = hemisphere_gdf("h.gdf");
+  const auto r = run_broach("bem --mesh " + gdf + " --omega 1.5,3 --heading-deg 0,30 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  ASSERT_EQ(j["omega_rad_s"].size(), 2u);
+  EXPECT_EQ(j["rho_kg_m3"], 1025.0);
+  EXPECT_EQ(j["symmetric"], true);
+  MeshFile file = read_mesh_file(gdf);
+  for (auto& v : file.mesh.vertices)  // the waterline at z = 0 exactly, as broach bem does
+    if (v.z() > -1e-8) v.z() = 0.0;
+  const radiation::BemBody body(file.mesh, Eigen::Vector3d::Zero());
+  const double headings[] = {0.0, 30.0 * M_PI / 180.0};
+  const radiation::FrequencyResult fr = body.solve(3.0, headings);
+  const double a33 = j["added_mass"][1][2][2], b33 = j["damping"][1][2][2];
+  EXPECT_NEAR(a33, fr.added_mass(2, 2), 1e-9 * std::abs(fr.added_mass(2, 2)));
+  EXPECT_NEAR(b33, fr.damping(2, 2), 1e-9 * std::abs(fr.damping(2, 2)));
+  const double fk_re = j["froude_krylov"][1][1]["re"][0], d_im = j["diffraction"][1][1]["im"][2];
+  EXPECT_NEAR(fk_re, fr.froude_krylov[1](0).real(), 1e-9 * std::abs(fr.froude_krylov[1](0)));
+  EXPECT_NEAR(d_im, fr.diffraction[1](2).imag(), 1e-9 * std::abs(fr.diffraction[1](2)));
+  EXPECT_EQ(j["added_mass_zero_frequency"].size(), 6u);
+  EXPECT_NEAR(j["heading_deg"][1].get<double>(), 30.0, 1e-12);
+}
+
+// -o and --wamit: the database and the four WAMIT files are written; the same command
+// again reuses the database (says so on stderr) and gives the same JSON.
+TEST(BemCli, WritesDatabaseAndWamitFilesAndReusesAMatchingDatabase) {
+  const std::string gdf = hemisphere_gdf("h2.gdf");
+  const fs::path db = scratch() / "h2.h5", prefix = scratch() / "h2";
+  fs::remove(db);
+  const std::string cmd = "bem --mesh " + gdf + " --omega-range 1,2,3 --json -o " + db.string() +
+                          " --wamit " + prefix.string();
+  const auto first = run_broach(cmd);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_TRUE(fs::exists(db));
+  for (const char* ext : {".1", ".3", ".3fk", ".3sc"})
+    EXPECT_TRUE(fs::exists(prefix.string() + ext)) << ext;
+  const auto second = run_broach(cmd);
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_NE(second.err.find("reused"), std::string::npos) << second.err;
+  EXPECT_EQ(json::parse(first.out)["added_mass"], json::parse(second.out)["added_mass"]);
+}
+
+// A case: the mean wetted surface at rest about G, port–starboard symmetry detected.
+// Coarse (12 panels along) to keep the test short.
+TEST(BemCli, CaseHullAboutTheCentreOfGravity) {
+  const auto r = run_broach("bem " + kCase + " --panels-along 12 --omega 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["symmetric"], true);
+  EXPECT_NE(std::string(j["frame"]).find("about G"), std::string::npos);
+  EXPECT_NE(std::string(j["description"]).find("12 panels along"), std::string::npos);
+  const double a33 = j["added_mass"][0][2][2];
+  EXPECT_GT(a33, 0.0);
+}
+
+// Bad input, each with exit 2, one message naming the problem and no output file: a
+// mesh wholly above the waterline, a non-positive frequency, a database of another hull.
+TEST(BemCli, BadInputExitsWith2AndWritesNothing) {
+  const fs::path out = scratch() / "bad.h5";
+  fs::remove(out);
+  const std::string above = hemisphere_gdf("above.gdf", Eigen::Vector3d(0, 0, 3.0));
+  auto r = run_broach("bem --mesh " + above + " --omega 1 -o " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no panels below the waterline"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+
+  const std::string gdf = hemisphere_gdf("h3.gdf");
+  r = run_broach("bem --mesh " + gdf + " --omega 1,0,-2 -o " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--omega: frequencies must be finite and > 0 rad/s, got 0"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("got -2"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+
+  // The database of one hemisphere offered as -o for another: refused, file untouched.
+  ASSERT_EQ(run_broach("bem --mesh " + gdf + " --omega 1 -o " + out.string()).exit_code, 0);
+  const auto before = fs::last_write_time(out);
+  const std::string other = hemisphere_gdf("moved.gdf", Eigen::Vector3d(0.5, 0, 0));
+  r = run_broach("bem --mesh " + other + " --omega 1 -o " + out.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("computed for another hull"), std::string::npos) << r.err;
+  EXPECT_EQ(fs::last_write_time(out), before);
+}
+
+}  // namespace
+}  // namespace broach

@@ -1,0 +1,122 @@
+// The hydrodynamic database in HDF5 (sweep/hydro_database_store): round trip, refusal of
+// foreign or damaged files, and the cache that computes a database once.
+#include "sweep/hydro_database_store.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+namespace broach::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+using radiation::HydroDatabase;
+using radiation::Matrix6d;
+using radiation::Vector6cd;
+
+fs::path scratch() {
+  const fs::path d = fs::temp_directory_path() / ("broach_db_store_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+HydroDatabase example(const std::string& key) {
+  HydroDatabase db;
+  db.hull_key = key;
+  db.description = "example, 2 frequencies";
+  db.panel_count = 42;
+  db.reference_point_m = Eigen::Vector3d(1.5, 0.0, -0.25);
+  db.omega_rad_s = {0.7, 1.9};
+  db.heading_rad = {0.0, std::numbers::pi / 3};
+  for (int w = 0; w < 2; ++w) {
+    db.added_mass.push_back(Matrix6d::Random());
+    db.damping.push_back(Matrix6d::Random());
+    db.froude_krylov.push_back({Vector6cd::Random(), Vector6cd::Random()});
+    db.diffraction.push_back({Vector6cd::Random(), Vector6cd::Random()});
+  }
+  db.added_mass_zero = Matrix6d::Random();
+  db.added_mass_infinite = Matrix6d::Random();
+  return db;
+}
+
+// Written and read back bit for bit (HDF5 stores IEEE doubles); no temporary file left.
+TEST(HydroDatabaseStore, RoundTripIsExact) {
+  const fs::path d = scratch();
+  const HydroDatabase db = example("abc");
+  write_hydro_database(d / "db.h5", db);
+  const HydroDatabase r = read_hydro_database(d / "db.h5");
+  EXPECT_EQ(r.hull_key, db.hull_key);
+  EXPECT_EQ(r.description, db.description);
+  EXPECT_EQ(r.panel_count, db.panel_count);
+  EXPECT_EQ(r.reference_point_m, db.reference_point_m);
+  EXPECT_EQ(r.omega_rad_s, db.omega_rad_s);
+  EXPECT_EQ(r.heading_rad, db.heading_rad);
+  for (int w = 0; w < 2; ++w) {
+    EXPECT_EQ(r.added_mass[w], db.added_mass[w]);
+    EXPECT_EQ(r.damping[w], db.damping[w]);
+    for (int h = 0; h < 2; ++h) {
+      EXPECT_EQ(r.froude_krylov[w][h], db.froude_krylov[w][h]);
+      EXPECT_EQ(r.diffraction[w][h], db.diffraction[w][h]);
+    }
+  }
+  EXPECT_EQ(r.added_mass_zero, db.added_mass_zero);
+  EXPECT_EQ(r.added_mass_infinite, db.added_mass_infinite);
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(d)) files += e.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(files, 1);
+}
+
+// A file that is not a database (text, or another HDF5 file) is refused with its name.
+TEST(HydroDatabaseStore, RefusesFilesThatAreNotDatabases) {
+  const fs::path d = scratch();
+  std::ofstream(d / "text.h5") << "not hdf5\n";
+  try {
+    read_hydro_database(d / "text.h5");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("text.h5"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("not a broach hydrodynamic database"), std::string::npos);
+  }
+  EXPECT_THROW(read_hydro_database(d / "missing.h5"), std::invalid_argument);
+}
+
+// The cache computes a database once per (hull key, frequencies, headings): the second
+// call reads the file; other frequencies give another file; a cached file whose content
+// belongs to another hull (renamed by hand) is refused.
+TEST(HydroDatabaseStore, CacheComputesOnceAndRefusesForeignFiles) {
+  const fs::path d = scratch() / "cache";
+  int builds = 0;
+  const HydroDatabase db = example("key1");
+  auto build = [&] {
+    ++builds;
+    return db;
+  };
+  bool reused = true;
+  const HydroDatabase a =
+      cached_hydro_database(d, "key1", db.omega_rad_s, db.heading_rad, build, &reused);
+  EXPECT_FALSE(reused);
+  const HydroDatabase b =
+      cached_hydro_database(d, "key1", db.omega_rad_s, db.heading_rad, build, &reused);
+  EXPECT_TRUE(reused);
+  EXPECT_EQ(builds, 1);
+  EXPECT_EQ(b.added_mass[1], db.added_mass[1]);
+  const std::vector<double> other_w = {0.7, 2.0};
+  EXPECT_NE(hydro_database_cache_path(d, "key1", other_w, db.heading_rad),
+            hydro_database_cache_path(d, "key1", db.omega_rad_s, db.heading_rad));
+  // A foreign database under key2's name.
+  fs::copy_file(hydro_database_cache_path(d, "key1", db.omega_rad_s, db.heading_rad),
+                hydro_database_cache_path(d, "key2", db.omega_rad_s, db.heading_rad));
+  try {
+    cached_hydro_database(d, "key2", db.omega_rad_s, db.heading_rad, build);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("another hull"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace broach::sweep
