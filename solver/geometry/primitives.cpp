@@ -1,5 +1,6 @@
 #include "solver/geometry/primitives.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -137,6 +138,46 @@ Mesh wigley(double L, double B, double T, double deck_z, int n_along, int n_dept
   }, false);
   // The keel line y = 0 at z = -T is shared by both sides; the ends x = ±L/2 have zero
   // breadth, so the sides meet along the stem and stern lines.
+  return weld(m, 1e-9 * (L + B + T));
+}
+
+Mesh journee_wigley_wetted(double L, double B, double T, double alpha, int n_along, int n_depth) {
+  Mesh m;
+  auto half = [&](double x, double z) {
+    const double xi2 = std::pow(2 * x / L, 2), ze2 = std::pow(z / T, 2);
+    const double eta = (1 - ze2) * (1 - xi2) * (1 + 0.2 * xi2) +
+                       alpha * ze2 * (1 - std::pow(ze2, 4)) * std::pow(1 - xi2, 4);
+    return (B / 2) * std::max(eta, 0.0);
+  };
+  // Vertices (i, j) at x = -L/2 + L i/n_along, z = -T + T j/n_depth, port then starboard.
+  // Each cell is split along a diagonal, the same on both sides (so the mesh mirrors
+  // triangle for triangle); the diagonal avoids a triangle whose three vertices lie on
+  // the zero-breadth keel and stem/stern lines (a panel in the centre plane).
+  auto id = [&](int side, int i, int j) {
+    return side * (n_along + 1) * (n_depth + 1) + i * (n_depth + 1) + j;
+  };
+  for (const double side : {1.0, -1.0})
+    for (int i = 0; i <= n_along; ++i)
+      for (int j = 0; j <= n_depth; ++j) {
+        const double x = -L / 2 + L * i / n_along, z = -T + T * j / n_depth;
+        m.add_vertex(Vector3d(x, side * half(x, z), z));
+      }
+  auto on_centre = [&](int v) { return m.vertices[v].y() == 0.0; };
+  for (int s = 0; s < 2; ++s)
+    for (int i = 0; i < n_along; ++i)
+      for (int j = 0; j < n_depth; ++j) {
+        int a = id(s, i, j), b = id(s, i + 1, j), c = id(s, i + 1, j + 1), d = id(s, i, j + 1);
+        const bool ac = !(on_centre(a) && on_centre(c) && (on_centre(b) || on_centre(d)));
+        // (+x) x (+z) = -y: outward on starboard; reversed on port.
+        std::array<std::array<int, 3>, 2> t =
+            ac ? std::array<std::array<int, 3>, 2>{{{a, b, c}, {a, c, d}}}
+               : std::array<std::array<int, 3>, 2>{{{a, b, d}, {b, c, d}}};
+        for (auto& tr : t) {
+          if (s == 0) std::swap(tr[1], tr[2]);
+          m.add_triangle(tr[0], tr[1], tr[2]);
+        }
+      }
+  // Keel, stem and stern lines (zero breadth) are shared by both sides.
   return weld(m, 1e-9 * (L + B + T));
 }
 

@@ -18,6 +18,13 @@ Mesh cylinder(double a, double h, const Eigen::Vector3d& c, int axis, int n_arou
 /// Wigley hull y = ±(B/2)(1 - (2x/L)^2)(1 - (z/T)^2), x in [-L/2, L/2], z in [-T, 0]
 /// below the waterline and closed by a flat deck at z = deck_z >= 0 (wall-sided above).
 Mesh wigley(double L, double B, double T, double deck_z, int n_along, int n_depth);
+/// Wetted surface (open at the waterplane z = 0, z in [-T, 0]) of Journée's (1992) Wigley
+/// models, ξ = 2x/L, η = 2y/B, ζ = z/T:
+///   η = (1 − ζ²)(1 − ξ²)(1 + 0.2ξ²) + α ζ²(1 − ζ⁸)(1 − ξ²)⁴,
+/// α = 1 for Wigley I and II (C_m 0.909), α = 0 for III and IV (C_m 0.667).
+/// n_along cells in x (uniform), n_depth in z (uniform), two triangles per cell whose
+/// diagonals mirror from port to starboard, so the mesh is port–starboard symmetric.
+Mesh journee_wigley_wetted(double L, double B, double T, double alpha, int n_along, int n_depth);
 /// Hemisphere below z = c.z (open at the waterplane: a wetted-surface mesh).
 Mesh hemisphere_wetted(double a, const Eigen::Vector3d& c, int n_theta, int n_phi);
 
