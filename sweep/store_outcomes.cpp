@@ -31,38 +31,17 @@ H5Handle vlen_string() { return h5::string_type(); }
 // ---- columns ----------------------------------------------------------------------------
 
 void put_strings(hid_t g, const std::string& name, const std::vector<std::string>& v) {
-  H5Handle type = vlen_string();
-  const hsize_t n = v.size();
-  H5Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-  H5Handle d = must(H5Dcreate2(g, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                    H5Dclose, "creating summary column " + name);
-  std::vector<const char*> p;
-  for (const auto& s : v) p.push_back(s.c_str());
-  if (n)
-    must(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, p.data()),
-         "writing summary column " + name);
+  h5::column_strings(g, name.c_str(), v);
 }
 template <class T>
 void put_numbers(hid_t g, const std::string& name, const std::vector<T>& v, hid_t file_type,
                  hid_t mem_type) {
-  const hsize_t n = v.size();
-  H5Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-  H5Handle d =
-      must(H5Dcreate2(g, name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-           H5Dclose, "creating summary column " + name);
-  if (n)
-    must(H5Dwrite(d, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
-         "writing summary column " + name);
+  h5::column_numbers(g, name.c_str(), v, file_type, mem_type);
 }
 void put_attr(hid_t obj, const char* name, const std::string& value) {
   if (H5Aexists(obj, name) > 0)
     must(H5Adelete(obj, name), std::string("replacing attribute ") + name);
-  H5Handle type = vlen_string();
-  H5Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  H5Handle a = must(H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
-                    std::string("creating attribute ") + name);
-  const char* p = value.c_str();
-  must(H5Awrite(a, type, &p), std::string("writing attribute ") + name);
+  h5::attr_string(obj, name, value);
 }
 
 std::size_t column_length(hid_t g, const std::string& name) {

@@ -167,16 +167,17 @@ std::vector<Eigen::Index> find_mirrors(const std::vector<SourcePanel>& panels,
 
 /// Solves A X = B: LU in single precision (twice as fast as double: two complex floats
 /// per SIMD register), then iterative refinement with the residual in double precision
-/// (Wilkinson; Moler 1967) until the correction is below 1e-14 of the solution. Each step
+/// (Wilkinson; Moler 1967) until the correction is below 1e-10 of the solution. Each step
 /// gains a factor cond(A)·ε_float (≈ 1e-5 for the panel method's second-kind equation),
-/// so two or three steps reach double precision. If it does not converge in 8 steps (A
+/// so two steps reach double precision. If it does not converge in 8 steps (A
 /// too ill-conditioned, at an irregular frequency), the double-precision LU is used.
 /// `rcond`: 1/(‖A‖₁ ‖A⁻¹‖₁) with ‖A⁻¹‖₁ estimated by two steps of inverse iteration from a
 /// fixed vector (a lower bound, deterministic; cheap, unlike Eigen's estimator, whose
 /// adjoint solves cost as much as a third of the factorisation here).
 MatrixXcd solve_refined(const MatrixXcd& A, const MatrixXcd& B, double& rcond) {
   using cf = std::complex<float>;
-  const Eigen::PartialPivLU<Eigen::MatrixXcf> lu(A.cast<cf>());
+  thread_local Eigen::PartialPivLU<Eigen::MatrixXcf> lu;  // storage reused (see solve())
+  lu.compute(A.cast<cf>());
   auto solve = [&](const MatrixXcd& r) { return MatrixXcd(lu.solve(r.cast<cf>()).cast<cd>()); };
   const Eigen::Index n = A.rows();
   Eigen::VectorXcd v(n);
@@ -189,7 +190,9 @@ MatrixXcd solve_refined(const MatrixXcd& A, const MatrixXcd& B, double& rcond) {
   for (int it = 0; it < 8; ++it) {
     const MatrixXcd dX = solve(B - A * X);
     X += dX;
-    if (dX.cwiseAbs().maxCoeff() <= 1e-14 * X.cwiseAbs().maxCoeff()) return X;
+    // A correction of relative size δ leaves an error of about cond·ε_float·δ ≈ 1e-5 δ, so
+    // once δ ≤ 1e-10 the solution is exact to double round-off.
+    if (dX.cwiseAbs().maxCoeff() <= 1e-10 * X.cwiseAbs().maxCoeff()) return X;
   }
   return Eigen::PartialPivLU<MatrixXcd>(A).solve(B);
 }
@@ -419,7 +422,10 @@ FrequencyResult BemBody::solve(double omega, std::span<const double> headings) c
   // System matrices per parity: rows the unknowns' normal velocity (body) or ∂φ/∂z
   // approached from below (lid, must vanish); P the potential at the body unknowns.
   // Symmetric: column kk is source rep_[kk] plus (parity 0) or minus (parity 1) its mirror.
-  MatrixXcd A[2], P[2];
+  // Per-thread buffers kept from one solve to the next: for a hull they are tens of MB,
+  // and fresh allocations cost a page fault per 4 kB touched (a tenth of a solve). Every
+  // entry is overwritten, so results do not depend on the buffers' history.
+  thread_local MatrixXcd A[2], P[2];
   for (int p = 0; p < parities; ++p) {
     A[p] = rankine_k_[p].cast<cd>();
     P[p] = rankine_p_[p].cast<cd>();
