@@ -109,7 +109,7 @@ TEST(ForwardSpeed, ResponseSolvesTheTwoByTwoSystem) {
 // ----------------------------------------------------------------------------------------
 // Wigley III against Journée (1992).
 
-/// Wigley III (α = 0) at the test resolution: 24 x 6 cells per side, 576 wetted panels.
+/// The test resolution: 24 x 6 cells per side, 576 wetted panels.
 constexpr int kAlong = 24, kDepth = 6;
 
 struct Wigley {
@@ -121,24 +121,27 @@ struct Wigley {
   double volume() const { return hs.volume_m3; }
 };
 
+// Journée's model with parameter α (1: Wigley I, 0: Wigley III) at the test resolution.
 // G on the vertical through the centre of buoyancy at the height of B: Journée's KG is
 // not in the digitised data (findings §2); michell's comparison makes the same choice
 // (bg = 0). GM_L = BM_L ≈ 3.8 m here, so BG = ±0.1 m would change C55 by 2.6%.
+Wigley journee_wigley(double alpha) {
+  Wigley w;
+  w.mesh = primitives::journee_wigley_wetted(L, B, T, alpha, kAlong, kDepth);
+  w.hs = hydrostatics(w.mesh, Eigen::Isometry3d::Identity());
+  w.G = Eigen::Vector3d(w.hs.B_h.x(), 0.0, w.hs.B_h.z());
+  w.body =
+      floating_heave_pitch_body(w.hs.volume_m3, w.hs.waterplane_area_m2, w.hs.I_L_m4,
+                                w.hs.waterplane_centroid_w.x(), w.hs.B_h.z(), w.G, k_yy, rho, g);
+  BemOptions opt;
+  opt.rho = rho;
+  opt.g = g;
+  w.bem = std::make_unique<BemBody>(w.mesh, w.G, opt);
+  return w;
+}
+
 const Wigley& wigley_iii() {
-  static const Wigley w = [] {
-    Wigley w;
-    w.mesh = primitives::journee_wigley_wetted(L, B, T, 0.0, kAlong, kDepth);
-    w.hs = hydrostatics(w.mesh, Eigen::Isometry3d::Identity());
-    w.G = Eigen::Vector3d(w.hs.B_h.x(), 0.0, w.hs.B_h.z());
-    w.body =
-        floating_heave_pitch_body(w.hs.volume_m3, w.hs.waterplane_area_m2, w.hs.I_L_m4,
-                                  w.hs.waterplane_centroid_w.x(), w.hs.B_h.z(), w.G, k_yy, rho, g);
-    BemOptions opt;
-    opt.rho = rho;
-    opt.g = g;
-    w.bem = std::make_unique<BemBody>(w.mesh, w.G, opt);
-    return w;
-  }();
+  static const Wigley w = journee_wigley(0.0);
   return w;
 }
 
@@ -245,6 +248,17 @@ TEST(WigleyIII, HeaveAndPitchAtZeroSpeedMatchJournee) {
     compare(std::abs(r.motion(1)) / (2 * pi / L), row.th, 0.15, "10-III Fn 0 l/L %.1f pitch",
             row.lambda);
   }
+}
+
+// Wigley I (α = 1, C_m 0.909), Fn 0.3, λ/L 1.25, near the heave–pitch resonance: heave
+// z_a/ζ_a measured 2.52 (Journée 1992, Table 8-I, the one Wigley I point digitised).
+// Tolerance 15% (a resonance peak; the 576-panel mesh has a 2% low volume on this fuller
+// hull). G at the centre of buoyancy as for Wigley III.
+TEST(WigleyI, HeaveAtResonanceAtFn03MatchesJournee) {
+  const Wigley w = journee_wigley(1.0);
+  const HeavePitchResponse r =
+      heave_pitch_response(*w.bem, omega_of_lambda(1.25), pi, froude_speed(0.3), w.body);
+  compare(std::abs(r.motion(0)), 2.52, 0.15, "8-I Fn 0.3 l/L 1.25 heave");
 }
 
 // Pitch damping B55/(ρ∇L²)·√(L/g) at ω' = 2.2, Journée Table 3-III: measured 0.074 /
