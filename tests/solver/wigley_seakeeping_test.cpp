@@ -169,7 +169,7 @@ TEST(WigleyHull, JourneeDisplacements) {
 // findings §2); measured on this mesh −6% to +13%.
 // ω' 2.22 and 2.78 (τ = Uω_e/g = 0.67 and 0.83): a known discrepancy. The tank shows a
 // speed effect on heave that a zero-speed solution at ω_e does not carry: broach is above
-// the measurement, A33 by +22% / +4%, B33 by +21% / +17% (converged to 1% in the mesh,
+// the measurement, A33 by +22% / +4%, B33 by +21% / +17% (mesh-converged to 2%,
 // docs/wigley.md). Tested as such: above the measured damping, within 25%.
 TEST(WigleyIII, HeaveAddedMassAndDampingAtFn03MatchJournee) {
   struct Row {
