@@ -39,7 +39,7 @@ void add_run_command(CLI::App& app) {
     std::string case_file;
     RunRequest req;
     std::string csv;
-    std::string h5;
+    std::string h5, bem_cache;
   };
   auto o = std::make_shared<Opts>();
   auto* cmd = app.add_subcommand(
@@ -60,6 +60,9 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--ramp-steps", o->req.ramp_steps, "steps over which wave and accelerations ramp up (default 25)");
   cmd->add_option("--trace-every", o->req.trace_every, "keep every N-th step in the trace (default 1)");
   cmd->add_option("--csv", o->csv, "write the trace as CSV (header row; t_s,u_wave_mps,heading_deg,...)");
+  cmd->add_option("--bem-cache", o->bem_cache,
+                  "folder of the hydrodynamic databases of radiation.model \"convolution\" (computed once, "
+                  "then reused; default: none without -o, OUT.h5.bem with -o; docs/bem.md)");
   cmd->add_option("-o,--output", o->h5,
                   "write the run as an HDF5 results file (a one-run sweep: docs/results-format.md)");
   cmd->callback([o, cmd] {
@@ -82,7 +85,9 @@ void add_run_command(CLI::App& app) {
     RunConditions cond;
     CalmWaterState calm;
     if (o->h5.empty()) {
-      const BuiltCraft b = build_craft_model(c, o->req.variant);
+      BuildOptions bo;
+      if (!o->bem_cache.empty()) bo = sweep::cached_build_options(0, o->bem_cache);
+      const BuiltCraft b = build_craft_model(c, o->req.variant, bo);
       calm = calm_water_equilibrium(b.craft, o->req.Fr, -b.geometry.zG_above_water_m,
                                     b.geometry.rest.pose.trim_rad);
       cond = free_sailing_conditions(b.craft, calm, o->req.H_over_lambda, o->req.lambda_over_L,
@@ -103,6 +108,7 @@ void add_run_command(CLI::App& app) {
       sweep::SweepOptions so;
       so.spec_file = spec_file;
       so.output = o->h5;
+      so.bem_cache = o->bem_cache;
       so.threads = 1;
       try {
         sweep::run_sweep(so);

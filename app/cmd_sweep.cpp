@@ -12,7 +12,7 @@ namespace broach::app {
 namespace {
 
 struct SweepArgs {
-  std::string spec, output, shard = "1/1";
+  std::string spec, output, shard = "1/1", bem_cache;
   int threads = 0;
   bool resume = false, dry_run = false;
   double progress_interval_s = 60;
@@ -22,6 +22,7 @@ void run(const SweepArgs& a) {
   sweep::SweepOptions o;
   o.spec_file = a.spec;
   o.output = a.output;
+  o.bem_cache = a.bem_cache;
   o.threads = a.threads;
   o.resume = a.resume;
   o.shard = sweep::parse_shard(a.shard);
@@ -69,6 +70,9 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_flag("--resume", args->resume, "Continue the sweep in the output, skipping finished runs");
   cmd->add_option("--shard", args->shard, "Run only shard K of N (K/N, 1-based; cost-balanced, deterministic)");
   cmd->add_option("-o,--output", args->output, "Results file (overrides the spec's \"output\")");
+  cmd->add_option("--bem-cache", args->bem_cache,
+                  "Folder of the hydrodynamic databases of radiation.model \"convolution\" (default OUT.h5.bem; "
+                  "computed once per hull and frequency list, then reused; docs/bem.md)");
   cmd->add_flag("--dry-run", args->dry_run, "Print the job count and an estimated wall time; write nothing");
   cmd->add_option("--progress-every", args->progress_interval_s,
                   "Seconds between progress lines when stderr is not a terminal (default 60)")

@@ -45,12 +45,8 @@ Mesh port_half_mirrored(const Mesh& m) {
   return half;
 }
 
-CaseWettedSurface case_wetted_surface(const Case& c, const std::string& variant, int panels_along) {
-  const Variant& v = c.variant(variant);
-  const MeshResolution res = panels_along > 0 ? c.mesh.with_panels_along(panels_along) : c.mesh;
-  const CraftModel m = build_craft(c, v, res);
-  // The same rest pose as measure_geometry() and the Rankine added mass of craft_builder.
-  const Equilibrium rest = float_at_rest(m.mesh_h, m.mass_kg, m.G_h, c.environment.rho_kg_m3);
+CaseWettedSurface rest_wetted_surface(const CraftModel& m, const Equilibrium& rest,
+                                      const std::string& description) {
   const Eigen::Isometry3d X_wh = rest.pose.X_wh();
   CaseWettedSurface s;
   // Symmetrised in the hull frame before the waterline cut (cutting a triangle that
@@ -62,10 +58,22 @@ CaseWettedSurface case_wetted_surface(const Case& c, const std::string& variant,
   else
     s.wetted_w = wetted_mesh(m.mesh_h, X_wh);
   s.G_w = X_wh * m.G_h;
-  s.variant = v.name;
+  s.variant = m.variant;
+  s.description = description;
+  return s;
+}
+
+CaseWettedSurface case_wetted_surface(const Case& c, const std::string& variant, int panels_along) {
+  const Variant& v = c.variant(variant);
+  const MeshResolution res = panels_along > 0 ? c.mesh.with_panels_along(panels_along) : c.mesh;
+  const CraftModel m = build_craft(c, v, res);
+  // The same rest pose as measure_geometry() and the Rankine added mass of craft_builder.
+  const Equilibrium rest = float_at_rest(m.mesh_h, m.mass_kg, m.G_h, c.environment.rho_kg_m3);
+  CaseWettedSurface s = rest_wetted_surface(
+      m, rest,
+      "case " + c.name + ", variant " + v.name + ", " + std::to_string(res.panels_along) +
+          " panels along");
   s.panels_along = res.panels_along;
-  s.description = "case " + c.name + ", variant " + v.name + ", " +
-                  std::to_string(res.panels_along) + " panels along";
   return s;
 }
 

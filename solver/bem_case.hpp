@@ -7,6 +7,7 @@
 #include <string>
 
 #include "solver/case.hpp"
+#include "solver/geometry/hydrostatics.hpp"
 #include "solver/geometry/mesh.hpp"
 
 namespace broach {
@@ -30,6 +31,11 @@ struct CaseWettedSurface {
   int panels_along = 0;     ///< the mesh resolution used
   std::string description;  ///< "case knrm-concept2, variant bare, 60 panels along"
 };
+
+/// The mean wetted surface of a built craft model floating at `rest` (its pose at rest, as
+/// measure_geometry() finds it), symmetrised as below; `description` is kept.
+CaseWettedSurface rest_wetted_surface(const CraftModel& m, const Equilibrium& rest,
+                                      const std::string& description);
 
 /// Lofts `variant` at the case's resolution (or `panels_along` if > 0), floats it at rest
 /// and clips it at the calm water; if the hull mesh's vertices are symmetric about y = 0

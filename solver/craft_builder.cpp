@@ -5,6 +5,7 @@
 #include <numbers>
 #include <thread>
 
+#include "solver/bem_case.hpp"
 #include "solver/forces/corrections.hpp"
 #include "solver/forces/crossflow_drag.hpp"
 #include "solver/forces/cummins_radiation.hpp"
@@ -96,39 +97,28 @@ Matrix6d added_mass_at_rest(const CraftModel& m, const Equilibrium& rest, double
 
 // The hydrodynamic database of the mean wetted surface at rest, about G, in the BEM mesh
 // frame (the water frame w of the rest pose: x fwd, y port, z up), at the configured
-// frequencies and headings; the ω → 0 and ω → ∞ limits from the Rankine solver on the same
-// mesh. solve_frequencies is deterministic for any thread count.
-radiation::HydroDatabase rest_database(const CraftModel& m, const Equilibrium& rest, const Environment& env,
-                                       const CumminsRadiationConfig& cfg) {
-  const Eigen::Isometry3d X_wh = rest.pose.X_wh();
-  const Mesh wet = wetted_mesh(m.mesh_h, X_wh);
-  const Eigen::Vector3d G_w = X_wh * m.G_h;
+// frequencies and headings, with the ω → 0 and ω → ∞ limits of the Rankine solver. The
+// surface is the one `broach bem CASE` uses (rest_wetted_surface: made triangle-symmetric
+// for the port–starboard solve), so both share a hull key and a cache. From `source` if
+// given (a cache), else computed; deterministic for any thread count.
+radiation::HydroDatabase rest_database(const Case& c, const CraftModel& m, const Equilibrium& rest,
+                                       const CumminsRadiationConfig& cfg, const HydroDatabaseSource& source) {
+  const CaseWettedSurface wet = rest_wetted_surface(
+      m, rest, "case " + c.name + ", variant " + m.variant + ", panel length " + std::to_string(m.panel_length_m) + " m");
   radiation::BemOptions o;
-  o.rho = env.rho_kg_m3;
-  o.g = env.g_m_s2;
-  const radiation::BemBody body(wet, G_w, o);
-  radiation::HydroDatabase db;
-  db.rho_kg_m3 = env.rho_kg_m3;
-  db.g_m_s2 = env.g_m_s2;
-  db.reference_point_m = G_w;
-  db.panel_count = body.panel_count();
-  for (int i = 0; i < cfg.omega_count; ++i)
-    db.omega_rad_s.push_back(cfg.omega_from_rad_s +
-                             (cfg.omega_to_rad_s - cfg.omega_from_rad_s) * i / (cfg.omega_count - 1));
-  for (double h : cfg.heading_deg) db.heading_rad.push_back(h * deg);
-  std::sort(db.heading_rad.begin(), db.heading_rad.end());
+  o.rho = c.environment.rho_kg_m3;
+  o.g = c.environment.g_m_s2;
+  const radiation::BemBody body(wet.wetted_w, wet.G_w, o);
+  const std::vector<double> omegas = radiation::uniform_omegas(cfg.omega_from_rad_s, cfg.omega_to_rad_s, cfg.omega_count);
+  std::vector<double> headings;
+  for (double h : cfg.heading_deg) headings.push_back(h * deg);
+  std::sort(headings.begin(), headings.end());
   const int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 2u));
-  const auto res = radiation::solve_frequencies(body, db.omega_rad_s, db.heading_rad, threads);
-  for (const auto& f : res) {
-    db.added_mass.push_back(f.added_mass);
-    db.damping.push_back(f.damping);
-    db.froude_krylov.push_back(f.froude_krylov);
-    db.diffraction.push_back(f.diffraction);
-  }
-  using radiation::FreeSurfaceImage;
-  db.added_mass_zero = radiation::rankine_added_mass(wet, G_w, env.rho_kg_m3, FreeSurfaceImage::rigid_wall);
-  db.added_mass_infinite = radiation::rankine_added_mass(wet, G_w, env.rho_kg_m3, FreeSurfaceImage::zero_potential);
-  return db;
+  const auto compute = [&] {
+    return radiation::build_hydro_database(wet.wetted_w, body, omegas, headings, threads, wet.description);
+  };
+  if (!source) return compute();
+  return source(radiation::hull_key(body), omegas, headings, compute);
 }
 }  // namespace
 
@@ -214,7 +204,7 @@ BuiltCraft build_craft_model(const Case& c, const std::string& variant_name, con
   if (radiation.convolution) {
     // Cummins: A∞ of heave, roll, pitch on the left-hand side (replacing the Rankine limits
     // of that block), the memory, speed terms and diffraction as a force (cummins_radiation.hpp).
-    auto cummins = std::make_unique<CumminsRadiation>(rest_database(m, g.rest, env, radiation.cummins),
+    auto cummins = std::make_unique<CumminsRadiation>(rest_database(c, m, g.rest, radiation.cummins, opt.hydro_database),
                                                       radiation.cummins);
     const int hrp[3] = {2, 3, 4};
     for (int i = 0; i < 3; ++i)

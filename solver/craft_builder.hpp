@@ -3,19 +3,32 @@
 // added mass of the Rankine panel method on the mean wetted surface at rest, and the
 // force models configured from the case sections. Done once per variant and shared
 // read-only by every run of a sweep.
+#include <functional>
+#include <span>
 #include <string>
 
 #include "solver/case.hpp"
 #include "solver/craft.hpp"
 #include "solver/craft_geometry.hpp"
+#include "solver/radiation/hydro_database.hpp"
 
 namespace broach {
 
 /// Which free-surface limit the constant added mass takes (radiation.added_mass).
 enum class AddedMassLimit { zero_frequency, infinite_frequency, mixed };
 
+/// Where the convolution radiation model (radiation.model "convolution") gets its
+/// hydrodynamic database: given the hull key of the mean wetted surface at rest
+/// (radiation::hull_key) and the frequencies (rad/s) and headings (rad), return a stored
+/// database or call `compute` (and store what it returns). sweep::cached_hydro_database
+/// has this shape: the sweep and `broach run --bem-cache` pass an HDF5 cache in.
+using HydroDatabaseSource = std::function<radiation::HydroDatabase(
+    const std::string& hull_key, std::span<const double> omegas_rad_s,
+    std::span<const double> headings_rad, const std::function<radiation::HydroDatabase()>& compute)>;
+
 struct BuildOptions {
   int panels_along = 0;  ///< 0: the case's resolution
+  HydroDatabaseSource hydro_database;  ///< empty: computed at every build
 };
 
 struct BuiltCraft {

@@ -16,6 +16,7 @@
 #include "solver/calm_water.hpp"
 #include "solver/craft_builder.hpp"
 #include "solver/simulation.hpp"
+#include "sweep/hydro_database_store.hpp"
 #include "sweep/lock.hpp"
 #include "sweep/progress.hpp"
 
@@ -78,7 +79,7 @@ struct VariantModels {
 /// Builds every variant that `jobs` need (in parallel over variants) and the calm-water
 /// equilibrium of every (variant, Fr) they need (in parallel over pairs).
 std::map<std::string, VariantModels> prepare(const SweepSpec& spec, const std::vector<const Job*>& jobs,
-                                             int threads, std::ostream& log) {
+                                             int threads, const fs::path& bem_cache, std::ostream& log) {
   std::map<std::string, VariantModels> models;
   std::vector<std::string> variants;
   std::vector<std::pair<std::string, double>> pairs;
@@ -91,8 +92,7 @@ std::map<std::string, VariantModels> prepare(const SweepSpec& spec, const std::v
     }
   }
   for (auto& [name, vm] : models) vm.calm.clear();
-  BuildOptions bo;
-  bo.panels_along = spec.run.panels_along;
+  const BuildOptions bo = cached_build_options(spec.run.panels_along, bem_cache);
   std::mutex m;
   const int nv = static_cast<int>(variants.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(std::max(1, std::min(threads, nv)))
@@ -203,6 +203,21 @@ std::string counts_text(const std::map<std::string, std::size_t>& counts) {
 
 void request_stop(int signal_number) { g_stop.store(signal_number); }
 
+fs::path bem_cache_of(const SweepOptions& opt, const fs::path& output) {
+  return !opt.bem_cache.empty() ? opt.bem_cache : fs::path(output.string() + ".bem");
+}
+
+BuildOptions cached_build_options(int panels_along, const fs::path& dir) {
+  BuildOptions bo;
+  bo.panels_along = panels_along;
+  bo.hydro_database = [dir](const std::string& key, std::span<const double> omegas,
+                            std::span<const double> headings,
+                            const std::function<radiation::HydroDatabase()>& compute) {
+    return cached_hydro_database(dir, key, omegas, headings, compute);
+  };
+  return bo;
+}
+
 SweepReport run_sweep(const SweepOptions& opt) {
   const auto t_start = std::chrono::steady_clock::now();
   std::ostream& log = opt.log ? *opt.log : std::cerr;
@@ -293,7 +308,7 @@ SweepReport run_sweep(const SweepOptions& opt) {
   std::map<std::string, VariantModels> models;
   if (!pending.empty()) {
     const auto t0 = std::chrono::steady_clock::now();
-    models = prepare(spec, pending, threads, log);
+    models = prepare(spec, pending, threads, bem_cache_of(opt, out), log);
     rep.build_s = seconds_since(t0);
   }
 
@@ -418,8 +433,7 @@ DryRunReport dry_run(const SweepOptions& opt) {
   // a short run (a few seconds of simulated time, at most the spec's duration).
   try {
     const Job& probe = *todo[todo.size() / 2];
-    BuildOptions bo;
-    bo.panels_along = spec.run.panels_along;
+    const BuildOptions bo = cached_build_options(spec.run.panels_along, bem_cache_of(opt, out));
     const auto t0 = std::chrono::steady_clock::now();
     const BuiltCraft b = build_craft_model(*spec.the_case, probe.variant, bo);
     d.build_s = seconds_since(t0);

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/craft_builder.hpp"
 #include "sweep/spec.hpp"
 #include "sweep/store.hpp"
 
@@ -35,7 +36,18 @@ struct SweepOptions {
   /// Test hook: the commit after this many commits of this session fails as a full disk.
   long inject_disk_full_after = -1;
   bool handle_signals = true;    ///< SIGINT/SIGTERM stop after the runs in flight
+  /// Where a case with radiation.model "convolution" keeps its hydrodynamic databases
+  /// (docs/bem.md): computed once per hull and frequency list, reused by every run and
+  /// every later sweep. Empty: OUT.h5.bem next to the results.
+  std::filesystem::path bem_cache;
 };
+
+/// The cache folder of a sweep: opt.bem_cache, else OUT.h5.bem.
+std::filesystem::path bem_cache_of(const SweepOptions& opt, const std::filesystem::path& output);
+
+/// Build options whose convolution radiation model takes its database from the HDF5 cache
+/// in `dir` (sweep::cached_hydro_database), at the given mesh resolution.
+BuildOptions cached_build_options(int panels_along, const std::filesystem::path& dir);
 
 struct SweepReport {
   std::filesystem::path output;

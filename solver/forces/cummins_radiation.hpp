@@ -50,10 +50,13 @@ namespace broach {
 
 struct CumminsRadiationConfig {
   double memory_s = 20.0;         ///< convolution length T, s, (0, 120]
-  bool speed_corrections = true;  ///< the STF pitch moment u P3
+  /// The STF pitch moment u P3. Off by default: in following seas (ω_e → 0) its static
+  /// part U² (A(0)33 θ) is a negative pitch stiffness comparable to ρg∇GM_L at Fr 0.46,
+  /// and the KNRM craft's pitch diverges within 20 s (docs/radiation.md).
+  bool speed_corrections = false;
   bool diffraction = true;        ///< the linear diffraction force
   /// Database frequencies (rad/s) and headings (deg) when the craft builder computes it.
-  double omega_from_rad_s = 0.2, omega_to_rad_s = 6.0;
+  double omega_from_rad_s = 0.2, omega_to_rad_s = 3.4;
   int omega_count = 30;
   std::vector<double> heading_deg{0, 15, 30, 45, 60, 75, 90, 105, 120, 135, 150, 165, 180};
 };

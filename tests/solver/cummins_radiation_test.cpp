@@ -29,6 +29,7 @@ Case with_radiation(const nlohmann::json& radiation) {
 // 30 panels along (a 460-panel wetted surface) and 24 frequencies keep the database at a
 // few seconds; the decay checks compare against that same database.
 const nlohmann::json convolution_json = {{"model", "convolution"},
+                                         {"speed_corrections", true},
                                          {"omega_from_rad_s", 0.25},
                                          {"omega_to_rad_s", 6.0},
                                          {"omega_count", 24},

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <sys/mount.h>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
@@ -193,6 +195,42 @@ TEST(SweepScheduler, AFailedCalmWaterOrBuildIsRecordedAsAFailedRunWithItsReason)
       EXPECT_FALSE(row.message.empty());
     }
   }
+}
+
+// A case with radiation.model "convolution": the hydrodynamic database is computed once,
+// when the variant is built, into OUT.h5.bem; a second sweep given that cache reuses it
+// (no new file, the same file untouched) and gives bitwise the same runs as the first.
+TEST(SweepScheduler, ConvolutionRadiationDatabaseIsComputedOnceAndReused) {
+  const auto d = scratch();
+  {
+    std::ifstream in(kCase);
+    nlohmann::json c = nlohmann::json::parse(in);
+    c["radiation"] = {{"model", "convolution"}, {"omega_count", 6}, {"heading_deg", {0, 90, 180}}};
+    write_text(d / "case.json", c.dump(2));
+  }
+  std::string spec = tiny_spec("", "[0.4]", 3);
+  spec.replace(spec.find(kCase), kCase.size(), (d / "case.json").string());
+  write_text(d / "spec.json", spec);
+  std::ostringstream log;
+  const auto r1 = run_sweep(options(d / "spec.json", d / "a.h5", 2, log));
+  ASSERT_EQ(r1.ran, 4u) << log.str();
+  const fs::path cache = d / "a.h5.bem";
+  ASSERT_TRUE(fs::is_directory(cache));
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(cache)) files.push_back(e.path());
+  ASSERT_EQ(files.size(), 1u);
+  const auto written = fs::last_write_time(files[0]);
+
+  SweepOptions o = options(d / "spec.json", d / "b.h5", 1, log);
+  o.bem_cache = cache;
+  const auto r2 = run_sweep(o);
+  ASSERT_EQ(r2.ran, 4u);
+  std::size_t after = 0;
+  for (const auto& e : fs::directory_iterator(cache)) after += e.is_regular_file();
+  EXPECT_EQ(after, 1u);
+  EXPECT_EQ(fs::last_write_time(files[0]), written);
+  expect_same_results(d / "a.h5", d / "b.h5");
+  for (const auto& [id, run] : read_store(d / "b.h5", true).runs) EXPECT_EQ(run.status, "completed") << id;
 }
 
 TEST(SweepLock, ASecondLockOnTheSameOutputIsRefusedWithThePid) {
