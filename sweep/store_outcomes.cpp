@@ -50,30 +50,18 @@ std::size_t column_length(hid_t g, const std::string& name) {
   H5Handle space(H5Dget_space(d), H5Sclose);
   return static_cast<std::size_t>(H5Sget_simple_extent_npoints(space));
 }
+// A summary column must exist (h5::read_* return empty for an absent one).
+void require_column(hid_t g, const std::string& name) {
+  if (H5Lexists(g, name.c_str(), H5P_DEFAULT) <= 0) fail("opening summary column " + name);
+}
 std::vector<std::string> get_strings(hid_t g, const std::string& name) {
-  std::vector<std::string> out;
-  H5Handle d(H5Dopen2(g, name.c_str(), H5P_DEFAULT), H5Dclose);
-  if (!d.ok()) fail("opening summary column " + name);
-  H5Handle space(H5Dget_space(d), H5Sclose);
-  const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space));
-  if (!n) return out;
-  H5Handle type = vlen_string();
-  std::vector<char*> p(n, nullptr);
-  if (H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, p.data()) < 0)
-    fail("reading summary column " + name);
-  for (char* s : p) out.emplace_back(s ? s : "");
-  H5Dvlen_reclaim(type, space, H5P_DEFAULT, p.data());
-  return out;
+  require_column(g, name);
+  return h5::read_strings(g, name.c_str());
 }
 template <class T>
 std::vector<T> get_numbers(hid_t g, const std::string& name, hid_t mem_type) {
-  H5Handle d(H5Dopen2(g, name.c_str(), H5P_DEFAULT), H5Dclose);
-  if (!d.ok()) fail("opening summary column " + name);
-  H5Handle space(H5Dget_space(d), H5Sclose);
-  std::vector<T> out(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
-  if (!out.empty() && H5Dread(d, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-    fail("reading summary column " + name);
-  return out;
+  require_column(g, name);
+  return h5::read_numbers<T>(g, name.c_str(), mem_type);
 }
 std::string get_attr(hid_t obj, const char* name) {
   if (H5Aexists(obj, name) <= 0) return {};
