@@ -335,25 +335,13 @@ CompareResult write_compare(const SweepOutcomes& a, const SweepOutcomes& b, cons
       return rows;
     };
     const std::vector<std::string> lines_header = {"line", "kind", "x", "Fr"};
-    const std::string x_label = p.axis == PlaneAxis::lambda_over_L ? "λ/L (–)" : "H/λ (–)";
     const std::string where = "A " + p.variant + " → B " + variant_b + ", heading " +
                               num(p.heading_deg) + "°, " + p.fixed_text();
     const auto figure = [&](const std::string& fname, const std::string& kind,
                             const std::string& title) {
-      nlohmann::json f;
-      f["name"] = fname;
-      f["kind"] = kind;
-      f["title"] = title;
-      f["cells_csv"] = plane_csv;
-      f["lines_csv"] = fname + "_lines.csv";
-      f["x_column"] = "x";
-      f["x_label"] = x_label;
-      f["y_column"] = "Fr";
-      f["y_label"] = "Fr = U0 / √(g Lpp) (–)";
+      nlohmann::json f = plane_figure(p, fname, kind, title, plane_csv);
       f["variant_A"] = p.variant;
       f["variant_B"] = variant_b;
-      f["heading_deg"] = p.heading_deg;
-      f["outputs"] = {fname + ".png", fname + ".svg"};
       return f;
     };
     for (LabelKind k : map_kinds(p)) {

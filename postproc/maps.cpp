@@ -550,27 +550,15 @@ MapsResult write_maps(const SweepOutcomes& sweep, const fs::path& dir,
       return rows;
     };
     const std::vector<std::string> lines_header = {"line", "kind", "x", "Fr"};
-    const std::string x_label = p.axis == PlaneAxis::lambda_over_L ? "λ/L (–)" : "H/λ (–)";
     const std::string where =
         p.variant + ", heading " + deg_text(p.heading_deg) + ", " + p.fixed_text();
     const auto figure = [&](const std::string& fname, const std::string& kind,
                             const std::string& title) {
-      nlohmann::json f;
-      f["name"] = fname;
-      f["kind"] = kind;
-      f["title"] = title;
-      f["cells_csv"] = plane_csv;
-      f["lines_csv"] = fname + "_lines.csv";
-      f["x_column"] = "x";
-      f["x_label"] = x_label;
-      f["y_column"] = "Fr";
-      f["y_label"] = "Fr = U0 / √(g Lpp) (–)";
+      nlohmann::json f = plane_figure(p, fname, kind, title, plane_csv);
       f["variant"] = p.variant;
-      f["heading_deg"] = p.heading_deg;
       f["fixed"] = {
           {"axis", p.axis == PlaneAxis::lambda_over_L ? "H_over_lambda" : "lambda_over_L"},
           {"value", p.fixed}};
-      f["outputs"] = {fname + ".png", fname + ".svg"};
       return f;
     };
     for (LabelKind k : map_kinds(p)) {
@@ -623,6 +611,23 @@ MapsResult write_maps(const SweepOutcomes& sweep, const fs::path& dir,
   res.files.push_back(dir / "figures.json");
   res.index = std::move(idx);
   return res;
+}
+
+nlohmann::json plane_figure(const Plane& p, const std::string& fname, const std::string& kind,
+                            const std::string& title, const std::string& cells_csv) {
+  nlohmann::json f;
+  f["name"] = fname;
+  f["kind"] = kind;
+  f["title"] = title;
+  f["cells_csv"] = cells_csv;
+  f["lines_csv"] = fname + "_lines.csv";
+  f["x_column"] = "x";
+  f["x_label"] = p.axis == PlaneAxis::lambda_over_L ? "λ/L (–)" : "H/λ (–)";
+  f["y_column"] = "Fr";
+  f["y_label"] = "Fr = U0 / √(g Lpp) (–)";
+  f["heading_deg"] = p.heading_deg;
+  f["outputs"] = {fname + ".png", fname + ".svg"};
+  return f;
 }
 
 void print_boundaries(std::ostream& os, const std::vector<GridLine>& lines) {

@@ -121,6 +121,10 @@ std::string field(double v);
 /// The label a map of `kind` shows for a cell: its surf or broach label, or the run's
 /// status (pending, failed) when unlabelled.
 std::string regime(const Cell& c, LabelKind kind);
+/// The figures.json entry common to every figure of a plane: name, kind, title, its cells
+/// and lines CSV, the axes (x = the plane's axis, y = Fr), heading and output files.
+nlohmann::json plane_figure(const Plane& p, const std::string& fname, const std::string& kind,
+                            const std::string& title, const std::string& cells_csv);
 /// Whether the plane is drawn as a surf map, a broach map or both: heading 0 gives the
 /// surf map only, other headings the broach map and the surf map.
 std::vector<LabelKind> map_kinds(const Plane& plane);
