@@ -43,6 +43,10 @@ Id checked(hid_t id, herr_t (*close)(hid_t), const std::string& what) {
 void check(herr_t r, const std::string& what) {
   if (r < 0) fail(what);
 }
+Id create_root_group(hid_t file, const char* name) {
+  return checked(H5Gcreate2(file, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                 std::string("creating /") + name);
+}
 
 Id string_type() {
   Id t(H5Tcopy(H5T_C_S1), H5Tclose);
@@ -206,6 +210,21 @@ void rename_durably(const fs::path& from, const fs::path& to) {
 
 Id open_read(const fs::path& p) {
   return Id(H5Fopen(p.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+}
+
+void read_trace(hid_t run_group, RunRecord& r, const std::string& run) {
+  Id d(H5Dopen2(run_group, "trace", H5P_DEFAULT), H5Dclose);
+  if (!d.ok()) fail("opening the trace of run " + run);
+  Id space(H5Dget_space(d), H5Sclose);
+  hsize_t dims[2] = {0, 0};
+  if (H5Sget_simple_extent_ndims(space) != 2) fail("the trace of run " + run + " is not 2-D");
+  H5Sget_simple_extent_dims(space, dims, nullptr);
+  r.rows = dims[0];
+  r.channels = dims[1];
+  r.trace.resize(r.rows * r.channels);
+  if (!r.trace.empty() &&
+      H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, r.trace.data()) < 0)
+    fail("reading the trace of run " + run);
 }
 
 }  // namespace broach::sweep::h5

@@ -49,6 +49,8 @@ class Id {
 Id checked(hid_t id, herr_t (*close)(hid_t), const std::string& what);
 void check(herr_t r, const std::string& what);
 Id string_type();  ///< variable-length UTF-8
+/// A new group `name` in the file's root `file`; StoreError "creating /<name>" if it fails.
+Id create_root_group(hid_t file, const char* name);
 
 void attr_string(hid_t obj, const char* name, const std::string& value);
 void attr_double(hid_t obj, const char* name, double v);
@@ -97,5 +99,9 @@ void fsync_path(const std::filesystem::path& p, bool directory, const std::strin
 /// fsync `from`, rename it to `to` (atomic on POSIX), fsync the directory.
 void rename_durably(const std::filesystem::path& from, const std::filesystem::path& to);
 Id open_read(const std::filesystem::path& p);  ///< not ok() if it cannot be opened
+
+/// The 2-D dataset "trace" of a run group into r.trace, r.rows, r.channels; StoreError
+/// naming the run (`run`) if it is absent, not 2-D or unreadable.
+void read_trace(hid_t run_group, RunRecord& r, const std::string& run);
 
 }  // namespace broach::sweep::h5

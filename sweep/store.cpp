@@ -247,15 +247,14 @@ void write_store(const fs::path& out, const StoreHeader& h, const std::vector<Jo
     attr_int(f, "jobs", static_cast<long long>(scope.size()));
     attr_int(f, "jobs_finished", finished);
     {
-      Id g = checked(H5Gcreate2(f, "spec", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "creating /spec");
+      Id g = create_root_group(f, "spec");
       dataset_string(g, "canonical", h.spec_canonical);
       dataset_string(g, "source", h.spec_source);
       dataset_string(g, "case", h.case_text);
       dataset_string(g, "case_path", h.case_path);
     }
     {
-      Id g = checked(H5Gcreate2(f, "provenance", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-                     "creating /provenance");
+      Id g = create_root_group(f, "provenance");
       attr_string(g, "solver_version", h.solver_version);
       attr_string(g, "git_commit", h.git_commit);
       attr_string(g, "started_utc", h.started_utc);
@@ -264,8 +263,7 @@ void write_store(const fs::path& out, const StoreHeader& h, const std::vector<Jo
       attr_int(g, "sessions", h.sessions);
     }
     {
-      Id g = checked(H5Gcreate2(f, "channels", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-                     "creating /channels");
+      Id g = create_root_group(f, "channels");
       std::vector<std::string> names, units, descriptions;
       for (const auto& c : channel_info()) {
         names.emplace_back(c.name);
@@ -277,8 +275,7 @@ void write_store(const fs::path& out, const StoreHeader& h, const std::vector<Jo
       column_strings(g, "description", descriptions);
     }
     {
-      Id g = checked(H5Gcreate2(f, "summary", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-                     "creating /summary");
+      Id g = create_root_group(f, "summary");
       std::vector<long long> index, steps;
       std::vector<std::string> id, variant, status, message;
       std::vector<double> Fr, H, L, heading, end_time, dt;
@@ -320,7 +317,7 @@ void write_store(const fs::path& out, const StoreHeader& h, const std::vector<Jo
       column_strings(g, "message", message);
     }
     {
-      Id g = checked(H5Gcreate2(f, "runs", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "creating /runs");
+      Id g = create_root_group(f, "runs");
       const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
       for (const auto& j : scope) {
         const auto it = runs.find(j.id);
@@ -395,19 +392,7 @@ StoreContents read_store(const fs::path& out, bool read_traces) {
     Id g(H5Gopen2(f, ("runs/" + name).c_str(), H5P_DEFAULT), H5Gclose);
     if (!g.ok()) fail("opening run " + name + " of " + out.string());
     RunRecord r = read_run_attrs(g);
-    if (read_traces) {
-      Id d(H5Dopen2(g, "trace", H5P_DEFAULT), H5Dclose);
-      if (!d.ok()) fail("opening the trace of run " + name);
-      Id space(H5Dget_space(d), H5Sclose);
-      hsize_t dims[2] = {0, 0};
-      H5Sget_simple_extent_dims(space, dims, nullptr);
-      r.rows = dims[0];
-      r.channels = dims[1];
-      r.trace.resize(r.rows * r.channels);
-      if (!r.trace.empty() &&
-          H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, r.trace.data()) < 0)
-        fail("reading the trace of run " + name);
-    }
+    if (read_traces) read_trace(g, r, name);
     c.runs.emplace(name, std::move(r));
   }
   return c;

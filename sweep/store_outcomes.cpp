@@ -1,8 +1,6 @@
 #include "sweep/store_outcomes.hpp"
 
-#include <fcntl.h>
 #include <hdf5.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
@@ -73,19 +71,6 @@ std::string get_attr(hid_t obj, const char* name) {
   H5Handle space(H5Aget_space(a), H5Sclose);
   H5Dvlen_reclaim(type, space, H5P_DEFAULT, &p);
   return s;
-}
-
-void fsync_or_fail(const fs::path& p, bool directory) {
-  const int fd = ::open(p.c_str(), directory ? O_RDONLY | O_DIRECTORY : O_RDONLY);
-  if (fd < 0) fail("opening " + p.string() + " to flush it");
-  errno = 0;
-  const int r = ::fsync(fd);
-  const int err = errno;
-  ::close(fd);
-  if (r != 0) {
-    errno = err;
-    fail("flushing " + p.string() + " to disk");
-  }
 }
 
 // Column order as written (and as listed in docs/maps.md).
@@ -176,11 +161,7 @@ void write_outcomes(const fs::path& out, const OutcomeColumns& columns_in) {
       put_attr(g, "classify_params", columns.params_json);
     }
     f.close_checked("writing " + tmp.string());
-    fsync_or_fail(tmp, false);
-    errno = 0;
-    if (std::rename(tmp.c_str(), out.c_str()) != 0)
-      fail("renaming " + tmp.string() + " to " + out.string());
-    fsync_or_fail(out.parent_path().empty() ? fs::path(".") : out.parent_path(), true);
+    h5::rename_durably(tmp, out);
   } catch (...) {
     std::error_code ec;
     fs::remove(tmp, ec);
@@ -221,19 +202,7 @@ RunRecord read_run(const RunLocation& loc) {
   if (!f.ok()) fail("opening " + loc.file.string());
   H5Handle g(H5Oopen(f, loc.object.c_str(), H5P_DEFAULT), H5Oclose);
   if (!g.ok()) fail("opening run " + loc.meta.job_id + " in " + loc.file.string());
-  H5Handle d(H5Dopen2(g, "trace", H5P_DEFAULT), H5Dclose);
-  if (!d.ok()) fail("opening the trace of run " + loc.meta.job_id);
-  H5Handle space(H5Dget_space(d), H5Sclose);
-  hsize_t dims[2] = {0, 0};
-  if (H5Sget_simple_extent_ndims(space) != 2)
-    fail("the trace of run " + loc.meta.job_id + " is not 2-D");
-  H5Sget_simple_extent_dims(space, dims, nullptr);
-  r.rows = dims[0];
-  r.channels = dims[1];
-  r.trace.resize(r.rows * r.channels);
-  if (!r.trace.empty() &&
-      H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, r.trace.data()) < 0)
-    fail("reading the trace of run " + loc.meta.job_id);
+  h5::read_trace(g, r, loc.meta.job_id);
   return r;
 }
 
