@@ -419,15 +419,14 @@ std::vector<ThresholdDistance> threshold_distances(const std::vector<GridLine>& 
 }
 
 void print_threshold_distances(std::ostream& os, const std::vector<ThresholdDistance>& d) {
-  std::vector<std::string> names;
+  std::vector<std::pair<std::string, std::string>> names;  // (variant, curve), first-seen order
   for (const auto& x : d)
-    if (std::find(names.begin(), names.end(), x.variant + "\t" + x.curve) == names.end())
-      names.push_back(x.variant + "\t" + x.curve);
+    if (std::find(names.begin(), names.end(), std::pair{x.variant, x.curve}) == names.end())
+      names.emplace_back(x.variant, x.curve);
   if (names.empty()) return;
   os << "Analytical surf-riding threshold vs the simulated capture boundary (Fr_threshold - "
         "Fr_simulated; > 0: the line lies above; threshold_distances.csv):\n";
-  for (const std::string& key : names) {
-    const std::string variant = key.substr(0, key.find('\t')), curve = key.substr(key.find('\t') + 1);
+  for (const auto& [variant, curve] : names) {
     double sum = 0, lo = 1e300, hi = -1e300, step = 0;
     int n = 0;
     for (const auto& x : d) {
