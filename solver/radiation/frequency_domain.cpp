@@ -513,7 +513,8 @@ BemBody::BemBody(const Mesh& wetted, const Vector3d& reference_point, const BemO
   }
 }
 
-FrequencyResult BemBody::solve(double omega, std::span<const double> headings) const {
+FrequencyResult BemBody::solve(double omega, std::span<const double> headings,
+                               bool keep_source_strengths) const {
   if (!(omega > 0.0) || !std::isfinite(omega))
     throw std::invalid_argument(
         "frequency-domain panel method: bad input:\n  omega: expected a finite frequency > 0 "
@@ -606,6 +607,9 @@ FrequencyResult BemBody::solve(double omega, std::span<const double> headings) c
   std::vector<int> modes[2];
   for (int j = 0; j < 6; ++j) modes[sym ? j % 2 : 0].push_back(j);
   MatrixXcd phi = MatrixXcd::Zero(nb, 6 + nh);  // potentials at every body centroid
+  MatrixXcd sigma;                                 // every panel's source strength, if kept
+  if (keep_source_strengths)
+    sigma = MatrixXcd::Zero(static_cast<Eigen::Index>(panels_.size()), 6 + nh);
   double rcond = std::numeric_limits<double>::infinity();
   for (int p = 0; p < parities; ++p) {
     const Eigen::Index nm = static_cast<Eigen::Index>(modes[p].size());
@@ -620,9 +624,20 @@ FrequencyResult BemBody::solve(double omega, std::span<const double> headings) c
       }
     }
     double rc = 0.0;
-    const MatrixXcd part = P[p] * solve_refined(A[p], rhs, rc);  // rep_body_ x (nm + nh)
+    const MatrixXcd x = solve_refined(A[p], rhs, rc);  // m_all x (nm + nh)
+    const MatrixXcd part = P[p] * x;                   // rep_body_ x (nm + nh)
     rcond = std::min(rcond, rc);
     const double s = p == 0 ? 1.0 : -1.0;  // the mirror's value: ±
+    if (keep_source_strengths) {
+      for (Eigen::Index kk = 0; kk < m_all; ++kk) {
+        const Eigen::Index k = rep_[kk];
+        for (Eigen::Index c = 0; c < nm + nh; ++c) {
+          const Eigen::Index col = c < nm ? modes[p][c] : 6 + (c - nm);
+          sigma(k, col) += x(kk, c);
+          if (sym) sigma(mirror_[k], col) += s * x(kk, c);
+        }
+      }
+    }
     for (Eigen::Index ii = 0; ii < rep_body_; ++ii) {
       const Eigen::Index i = rep_[ii];
       for (Eigen::Index c = 0; c < nm; ++c) {
@@ -647,6 +662,7 @@ FrequencyResult BemBody::solve(double omega, std::span<const double> headings) c
   r.damping = -omega * f.imag();
   r.radiation_potential = phi.leftCols(6);
   r.reciprocal_condition = rcond;
+  r.source_strength = std::move(sigma);
   const cd iwr(0.0, omega * rho);
   for (Eigen::Index h = 0; h < nh; ++h) {
     r.heading_rad.push_back(headings[h]);
@@ -657,6 +673,33 @@ FrequencyResult BemBody::solve(double omega, std::span<const double> headings) c
     r.diffraction_haskind.push_back(-iwr * (phi.leftCols(6).transpose() * w));
   }
   return r;
+}
+
+std::vector<cd> BemBody::kochin_function(const Eigen::VectorXcd& sigma, double K,
+                                         std::span<const double> theta) const {
+  if (sigma.size() != static_cast<Eigen::Index>(panels_.size()))
+    throw std::invalid_argument("kochin_function: expected " + std::to_string(panels_.size()) +
+                                " source strengths, got " + std::to_string(sigma.size()));
+  // Per quadrature point: weight σ_k w e^{Kζ} and horizontal position.
+  std::vector<cd> weight;
+  std::vector<Eigen::Vector2d> at;
+  for (std::size_t k = 0; k < panels_.size(); ++k) {
+    const TrianglePoints t = triangle_points(panels_[k], 3);
+    for (int q = 0; q < t.count; ++q) {
+      weight.push_back(sigma(static_cast<Eigen::Index>(k)) * t.weight[q] *
+                       std::exp(K * t.point[q].z()));
+      at.emplace_back(t.point[q].x(), t.point[q].y());
+    }
+  }
+  std::vector<cd> h(theta.size());
+  for (std::size_t j = 0; j < theta.size(); ++j) {
+    const double c = std::cos(theta[j]), s = std::sin(theta[j]);
+    cd sum = 0.0;
+    for (std::size_t q = 0; q < weight.size(); ++q)
+      sum += weight[q] * std::polar(1.0, K * (at[q].x() * c + at[q].y() * s));
+    h[j] = sum;
+  }
+  return h;
 }
 
 std::vector<FrequencyResult> solve_frequencies(const BemBody& body, std::span<const double> omegas,

@@ -103,6 +103,11 @@ struct FrequencyResult {
   /// irregular frequencies of the plain source method (docs/bem.md), which is how the
   /// database flags them.
   double reciprocal_condition = 0.0;
+  /// Source strengths σ of every panel of BemBody::panels() (body, then lid) x (6 radiation
+  /// modes, then one column per heading: the diffraction problem), per unit velocity or
+  /// unit wave amplitude. Filled only when solve() is asked to keep them (the far field of
+  /// mean_drift.hpp needs them); empty otherwise.
+  Eigen::MatrixXcd source_strength;
 };
 
 /// The body panels BemBody makes of `wetted` (internal and zero-area triangles left out),
@@ -122,14 +127,24 @@ class BemBody {
           const BemOptions& options = {});
 
   /// Radiation at ω (rad/s, > 0) and, for each heading β (rad), Froude–Krylov and
-  /// diffraction forces. Deterministic.
-  FrequencyResult solve(double omega, std::span<const double> headings_rad = {}) const;
+  /// diffraction forces; with `keep_source_strengths` also FrequencyResult::source_strength.
+  /// Deterministic.
+  FrequencyResult solve(double omega, std::span<const double> headings_rad = {},
+                        bool keep_source_strengths = false) const;
 
   std::size_t panel_count() const { return body_count_; }  ///< body panels
   std::size_t lid_panel_count() const { return panels_.size() - body_count_; }
   const BemOptions& options() const { return options_; }
   const std::vector<SourcePanel>& panels() const { return panels_; }  ///< body, then lid
   const Eigen::Vector3d& reference_point() const { return reference_point_; }
+  /// The Kochin function of a source distribution σ over panels() (body, then lid) at wave
+  /// number K: H(θ) = Σ_k σ_k ∫_{T_k} e^{Kζ} e^{iK(ξ cos θ + η sin θ)} dS (3-point rule), so
+  /// that far from the body the potential is φ ≈ −2πiK √(2/(πKR)) e^{−i(KR − π/4)} e^{Kz} H(θ)
+  /// (the far field of G in green_function.hpp), θ the direction (cos θ, sin θ) of the
+  /// field point. Unit: σ's times m².
+  std::vector<std::complex<double>> kochin_function(const Eigen::VectorXcd& sigma, double K,
+                                                    std::span<const double> theta_rad) const;
+
   /// True if the solve uses port–starboard symmetry (see above).
   bool symmetric() const { return !mirror_.empty(); }
   /// A low estimate of the plain method's first irregular frequency, rad/s: the first
