@@ -129,6 +129,12 @@ TEST(WaveDriftConsistency, TimeDomainMeanForceAgainstFarFieldAtZeroSpeed) {
         << "lambda/L " << lambda_L;
     if (lambda_L < 1.5) {  // in longer waves the free craft scatters almost nothing
       EXPECT_LT(std::abs(free.energy_residual), 0.05) << "lambda/L " << lambda_L;
+      // A second-order mean force: per unit amplitude squared it does not depend on the
+      // amplitude (H/λ 0.005 against 0.01 here). Tolerance 3 % of the FK share.
+      const Means half = time_domain_mean(b, xi, omega, 0.005 * lambda_L * L / 2, ws.G_w.x(), 8);
+      EXPECT_NEAR(half.froude_krylov, td.froude_krylov, 0.03 * std::abs(td.froude_krylov));
+      EXPECT_NEAR(half.froude_krylov + half.radiation, td.froude_krylov + td.radiation,
+                  0.03 * std::abs(td.froude_krylov));
     }
     (void)rho;
   }
