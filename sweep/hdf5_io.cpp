@@ -13,6 +13,18 @@ namespace fs = std::filesystem;
 
 // ---- errors ---------------------------------------------------------------------------
 
+void require_free_space(const fs::path& file, std::uintmax_t need, const std::string& what,
+                        const std::string& then) {
+  std::error_code ec;
+  const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  const fs::space_info sp = fs::space(dir, ec);
+  if (ec || sp.available >= need) return;
+  const auto mb = [](std::uintmax_t b) { return std::to_string((b + (1u << 19)) >> 20) + " MB"; };
+  throw StoreError(what + ": disk full (No space left on device): about " + mb(need) +
+                       " needed, " + mb(sp.available) + " free" + then,
+                   true);
+}
+
 namespace {
 herr_t collect_error(unsigned n, const H5E_error2_t* e, void* data) {
   auto* out = static_cast<std::string*>(data);

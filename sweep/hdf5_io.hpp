@@ -19,6 +19,12 @@ namespace broach::sweep::h5 {
 /// Throws StoreError for `what`, with errno's and HDF5's explanation.
 [[noreturn]] void fail(const std::string& what);
 
+/// Throws a disk-full StoreError, "<what>: disk full (No space left on device): about N MB
+/// needed, M MB free<then>", unless the folder that holds (or will hold) `file` has `need`
+/// bytes available; nothing if its free space cannot be read.
+void require_free_space(const std::filesystem::path& file, std::uintmax_t need,
+                        const std::string& what, const std::string& then = "");
+
 /// A file whose layout is not what this reader knows (a version it does not read, a
 /// column of the wrong length, a dataset whose declared shape the file holds no data
 /// for): bad input, exit 2. Throws InputError naming the file, with `what` naming the

@@ -304,14 +304,9 @@ void check_space_to_compact(const fs::path& out, const std::map<std::string, Run
     const std::uintmax_t n = fs::file_size(f, ec);
     if (!ec) need += n + n / 10;
   }
-  const fs::path dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-  const fs::space_info sp = fs::space(dir, ec);
-  if (ec || sp.available >= need) return;
-  const auto mb = [](std::uintmax_t b) { return std::to_string((b + (1u << 19)) >> 20) + " MB"; };
-  throw StoreError("compacting " + out.string() + ": disk full (No space left on device): about " + mb(need) +
-                       " needed, " + mb(sp.available) + " free; the finished runs are kept in " +
-                       StorePaths{out}.parts().string() + ", and --resume compacts them once there is room",
-                   true);
+  h5::require_free_space(out, need, "compacting " + out.string(),
+                         "; the finished runs are kept in " + StorePaths{out}.parts().string() +
+                             ", and --resume compacts them once there is room");
 }
 
 void write_store(const fs::path& out, const StoreHeader& h, const std::vector<Job>& scope,

@@ -130,11 +130,20 @@ void write_outcomes(const fs::path& out, const OutcomeColumns& columns_in) {
   const OutputLock lock(StorePaths{out}.lock());
   const fs::path tmp = out.string() + ".outcomes.tmp";
   try {
+    // The copy and the outcome columns (a few hundred bytes a run) with HDF5's overhead.
     std::error_code ec;
+    const std::uintmax_t size = fs::file_size(out, ec);
+    const std::uintmax_t need = (ec ? 0 : size + size / 10) + (1u << 20);
+    const std::string what = "writing the outcomes into " + out.string();
+    const std::string kept = "; " + out.string() + " is unchanged";
+    h5::require_free_space(out, need, what, kept);
     errno = 0;
     fs::copy_file(out, tmp, fs::copy_options::overwrite_existing, ec);
     if (ec) {
-      errno = ec.value();
+      const int copy_error = ec.value();
+      fs::remove(tmp, ec);
+      h5::require_free_space(out, need, what, kept);  // a copy that ran out of room says EIO
+      errno = copy_error;
       fail("copying " + out.string() + " to " + tmp.string());
     }
     errno = 0;

@@ -3,7 +3,11 @@
 // per label, checked against the labels its closed-form traces must get (docs/classify.md).
 #include <gtest/gtest.h>
 
+#include <sys/mount.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 
 #include "postproc/outcomes.hpp"
 #include "synthetic_store.hpp"
@@ -130,6 +134,38 @@ TEST(ClassifyStore, OutcomesOfTheWrongLengthAreRefusedAndTheStoreIsUntouched) {
   EXPECT_THROW(sweep::write_outcomes(out, cols), sweep::StoreError);
   EXPECT_FALSE(sweep::read_outcomes(out).has_value());
   EXPECT_FALSE(std::filesystem::exists(out.string() + ".outcomes.tmp"));
+  EXPECT_EQ(sweep::read_store(out, false).summary.size(), 9u);
+}
+
+// Writing the outcomes copies the store; on a disk without room for the copy that is a
+// disk-full StoreError (exit 4), refused before the copy starts, and the store is left
+// whole. A real tmpfs a little larger than the store (needs root and mount(2)).
+TEST(ClassifyStore, OutcomesOnAFullDiskAreADiskFullAndTheStoreIsUntouched) {
+  const auto dir = testing::scratch();
+  const auto made = dir / "synthetic.h5";
+  testing::write_synthetic_store(made, one_of_each());
+  const auto mnt = dir / "tiny";
+  std::filesystem::create_directories(mnt);
+  const auto size_k = std::filesystem::file_size(made) / 1024 + 64;
+  const std::string opts = "size=" + std::to_string(size_k) + "k";
+  if (::mount("tmpfs", mnt.c_str(), "tmpfs", 0, opts.c_str()) != 0)
+    GTEST_SKIP() << "cannot mount a tmpfs here (" << std::strerror(errno) << ")";
+  struct Unmount {
+    std::filesystem::path p;
+    ~Unmount() { ::umount2(p.c_str(), MNT_DETACH); }
+  } unmount{mnt};
+  const auto out = mnt / "synthetic.h5";
+  std::filesystem::copy_file(made, out);
+  const sweep::OutcomeColumns cols = to_columns(classify_store(out).cells);
+  try {
+    sweep::write_outcomes(out, cols);
+    FAIL() << "no error";
+  } catch (const sweep::StoreError& e) {
+    EXPECT_TRUE(e.disk_full()) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unchanged"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(out.string() + ".outcomes.tmp"));
+  EXPECT_FALSE(sweep::read_outcomes(out).has_value());
   EXPECT_EQ(sweep::read_store(out, false).summary.size(), 9u);
 }
 
