@@ -47,6 +47,22 @@ int main(int argc, char** argv) {
   broach::app::add_maps_command(app);
   broach::app::add_compare_command(app);
   broach::app::add_bem_command(app);
+  // A first word that is neither an option nor a command: name it and list the commands
+  // (CLI11 alone says only that a subcommand is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == word;
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "broach: error: " << word << ": unknown command; the commands are " << names
+                << " (broach --help)\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -39,3 +39,13 @@ add_test(NAME MeanForces.Script
          COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/scripts -p mean_forces_test.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(MeanForces.Script PROPERTIES TIMEOUT 60)
+# The fault suite (tests/faults/fault_suite.py): the bad-input corpus of bad_inputs.json,
+# sweeps and classify killed at random moments, and a full disk during the runs and the
+# compaction (a real tmpfs where root allows it, skipped otherwise).
+foreach(part bad kill disk)
+  add_test(NAME FaultSuite.${part}
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/faults/fault_suite.py $<TARGET_FILE:broach> --part ${part}
+           WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  set_tests_properties(FaultSuite.${part} PROPERTIES TIMEOUT 600
+    ENVIRONMENT "BROACH_CACHE_DIR=${BROACH_TEST_CACHE_DIR}")
+endforeach()
