@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(BROACH_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(BROACH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BROACH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(BROACH_FUZZ "Link the fuzz targets with libFuzzer (clang only; scripts/fuzz)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -33,6 +34,9 @@ target_include_directories(broach_options INTERFACE ${PROJECT_SOURCE_DIR})
 if(BROACH_SANITIZE)
   target_compile_options(broach_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(broach_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(BROACH_FUZZ)
+  target_compile_options(broach_options INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 # One library per top-level module, from every .cpp under its folder (new files need no

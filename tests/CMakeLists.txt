@@ -49,3 +49,30 @@ foreach(part bad kill disk)
   set_tests_properties(FaultSuite.${part} PROPERTIES TIMEOUT 600
     ENVIRONMENT "BROACH_CACHE_DIR=${BROACH_TEST_CACHE_DIR}")
 endforeach()
+# Fuzz targets (tests/fuzz): each parser fed arbitrary bytes. Every build runs each on its
+# seeds and a fixed number of seeded mutations (standalone_driver.cpp); scripts/fuzz runs
+# them under libFuzzer (clang, BROACH_FUZZ).
+set(fuzz_targets
+  "case_json|broach_solver|${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/case_json,${PROJECT_SOURCE_DIR}/cases/knrm-concept2/case.json"
+  "sweep_spec|broach_sweep|${PROJECT_SOURCE_DIR}/cases/sweeps"
+  "stl|broach_solver|${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/stl"
+  "gdf|broach_solver|${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/gdf"
+  "csv_trace|broach_classify|${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/csv_trace"
+  "measured_data|broach_gap|${PROJECT_SOURCE_DIR}/docs/model-gap/measured")
+foreach(entry ${fuzz_targets})
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 lib)
+  list(GET parts 2 seeds)
+  string(REPLACE "," ";" seeds "${seeds}")
+  if(BROACH_FUZZ)
+    add_executable(${name}_fuzz fuzz/${name}_fuzz.cpp)
+    target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(${name}_fuzz fuzz/${name}_fuzz.cpp fuzz/standalone_driver.cpp)
+    add_test(NAME Fuzz.${name} COMMAND ${name}_fuzz --iterations 3000 ${seeds})
+    set_tests_properties(Fuzz.${name} PROPERTIES TIMEOUT 600)
+  endif()
+  target_link_libraries(${name}_fuzz PRIVATE ${lib})
+  target_compile_definitions(${name}_fuzz PRIVATE BROACH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

@@ -1,0 +1,17 @@
+// Fuzz target: a measured trace CSV for `broach classify TRACE.csv`. The classify layer
+// reports bad input as TraceError (its own InputError, main() turns it into exit 2).
+#include <sstream>
+
+#include "classify/csv_trace.hpp"
+#include "tests/fuzz/fuzz_target.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  broach::fuzz::expect_only_input_errors([&] {
+    std::istringstream in(broach::fuzz::text(data, size));
+    try {
+      broach::classify::read_trace_csv(in, "trace.csv");
+    } catch (const broach::classify::TraceError&) {
+    }
+  });
+  return 0;
+}
