@@ -13,9 +13,11 @@
 // kind throws InputError (main: one line per issue, exit 2) before any file exists, and
 // exported meshes are written to a temporary name and renamed only when all succeeded.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -32,7 +34,9 @@
 #include "solver/case.hpp"
 #include "solver/craft_geometry.hpp"
 #include "solver/geometry/hydrostatics.hpp"
+#include "solver/bem_case.hpp"
 #include "solver/geometry/mesh_check.hpp"
+#include "solver/geometry/mesh_quality.hpp"
 #include "solver/geometry/mesh_io.hpp"
 #include "solver/input_error.hpp"
 #include "solver/output_file.hpp"
@@ -56,6 +60,7 @@ struct HullOptions {
   std::optional<double> Fr;   // its running attitude; none: at rest
   std::string bem_cache;
   bool json = false;
+  bool mesh_quality = false;  // add the panel-quality report (mesh_quality.hpp)
   bool force = false;    // replace existing --export files
   int panels_along = 0;  // 0: the case's own resolution
 };
@@ -507,6 +512,61 @@ void export_meshes(const std::vector<std::pair<const Mesh*, std::string>>& jobs)
 
 // ---- the command -------------------------------------------------------------------------
 
+// ---- panel quality ----------------------------------------------------------------------
+
+// The panel-quality rows of one mesh per column (mesh_quality.hpp), JSON keys prefixed by
+// `prefix`, and a header line per column naming its worst panels (`describe` names a panel
+// as the user knows it).
+void add_quality(Report& rep, const std::string& title, const std::string& prefix,
+                 const std::vector<MeshQuality>& q,
+                 const std::vector<std::function<std::string(std::size_t)>>& describe) {
+  Section s{title + " (limits: aspect ratio <= " + std::to_string(static_cast<int>(kMaxAspectRatio)) +
+                ", area >= 1e-7 m2 and >= 1e-4 of the median)",
+            {}};
+  auto row = [&](std::string label, std::string unit, std::string key, int prec, auto get) {
+    Row r{std::move(label), std::move(unit), prefix + key, prec, {}, ""};
+    for (const auto& m : q) r.values.push_back(get(m));
+    s.rows.push_back(std::move(r));
+  };
+  row("Panels", "", "panels", 0, [](const MeshQuality& m) { return static_cast<double>(m.panels); });
+  row("Smallest panel area", "mm2", "area_min_mm2", 2, [](const MeshQuality& m) { return m.area_min_m2 * 1e6; });
+  row("Median panel area", "m2", "area_median_m2", 4, [](const MeshQuality& m) { return m.area_median_m2; });
+  row("Largest panel area", "m2", "area_max_m2", 4, [](const MeshQuality& m) { return m.area_max_m2; });
+  row("Aspect ratio, median", "", "aspect_median", 2, [](const MeshQuality& m) { return m.aspect_median; });
+  row("Aspect ratio, 99th percentile", "", "aspect_p99", 1, [](const MeshQuality& m) { return m.aspect_p99; });
+  row("Aspect ratio, largest", "", "aspect_max", 1, [](const MeshQuality& m) { return m.aspect_max; });
+  row("Panels beyond the aspect limit", "", "too_elongated", 0,
+      [](const MeshQuality& m) { return static_cast<double>(m.too_elongated); });
+  row("Panels below the area limit", "", "too_small", 0,
+      [](const MeshQuality& m) { return static_cast<double>(m.too_small); });
+  rep.sections.push_back(std::move(s));
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    if (q[k].worst_aspect.empty()) continue;
+    const PanelQuality& w = q[k].worst_aspect.front();
+    const PanelQuality& a = q[k].smallest.front();
+    std::ostringstream line;
+    std::string what = title;
+    what[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(what[0])));
+    line << std::setprecision(4) << rep.columns[k] << ", " << what << ": most elongated " << describe[k](w.panel)
+         << " (aspect ratio " << w.aspect_ratio << ", at " << w.centroid.x() << ", " << w.centroid.y() << ", "
+         << w.centroid.z() << " m); smallest " << describe[k](a.panel) << " (" << a.area_m2 << " m2)"
+         << (q[k].meets_limits() ? "" : "; BEYOND THE LIMITS");
+    rep.header.push_back(line.str());
+    if (k < rep.meta.size()) {
+      ojson worst = ojson::array();
+      for (const auto& p : q[k].worst_aspect)
+        worst.push_back({{"panel", describe[k](p.panel)}, {"aspect_ratio", p.aspect_ratio}, {"area_m2", p.area_m2},
+                         {"centroid_m", {p.centroid.x(), p.centroid.y(), p.centroid.z()}}});
+      ojson small = ojson::array();
+      for (const auto& p : q[k].smallest)
+        small.push_back({{"panel", describe[k](p.panel)}, {"aspect_ratio", p.aspect_ratio}, {"area_m2", p.area_m2},
+                         {"centroid_m", {p.centroid.x(), p.centroid.y(), p.centroid.z()}}});
+      rep.meta[k][prefix + "worst_panels"] = {{"most_elongated", worst}, {"smallest", small},
+                                              {"meets_limits", q[k].meets_limits()}};
+    }
+  }
+}
+
 void run_mesh(const HullOptions& o) {
   InputIssues issues;
   check_export_path(o.export_path, issues);
@@ -521,6 +581,9 @@ void run_mesh(const HullOptions& o) {
   if (!o.export_path.empty()) refuse_existing(o.export_path, "--export", o.force, issues);
   issues.throw_if_any();
   Report rep = mesh_report(*file);
+  if (o.mesh_quality)
+    add_quality(rep, "Panel quality of the mesh", "mesh_", {mesh_quality(file->mesh)},
+                {[&](std::size_t t) { return file->describe(t); }});
   if (!o.export_path.empty()) {
     export_meshes({{&file->mesh, o.export_path}});
     rep.exported = {o.export_path};
@@ -575,6 +638,19 @@ void run_case(const HullOptions& o) {
   std::vector<Floated> floated;
   for (const Variant* v : variants) floated.push_back(float_variant(at_r, *v, r));
   Report rep = case_report(*c, floated, r);
+  if (o.mesh_quality) {
+    // The closed hull mesh of each variant and the mean wetted surface at rest that the
+    // panel method solves on (as broach bem CASE and hull --export-wetted).
+    std::vector<MeshQuality> hull, wet;
+    std::vector<std::function<std::string(std::size_t)>> name;
+    for (std::size_t k = 0; k < floated.size(); ++k) {
+      hull.push_back(mesh_quality(floated[k].craft.mesh_h));
+      wet.push_back(mesh_quality(case_wetted_surface(*c, variants[k]->name, r.panels_along).wetted_w));
+      name.emplace_back([](std::size_t t) { return "panel " + std::to_string(t); });
+    }
+    add_quality(rep, "Panel quality of the hull mesh", "hull_mesh_", hull, name);
+    add_quality(rep, "Panel quality of the wetted surface at rest", "wetted_surface_", wet, name);
+  }
 
   if (!o.export_path.empty()) {
     std::vector<std::pair<const Mesh*, std::string>> jobs;
@@ -623,6 +699,9 @@ void add_hull_command(CLI::App& app) {
                                   "variant name, or \"all\" side by side (default: the case's "
                                   "default_variant)");
   cmd->add_flag("--json", o->json, "JSON on stdout instead of the text tables");
+  cmd->add_flag("--mesh-quality", o->mesh_quality,
+                "add the panel quality (area range, aspect ratio, the worst panels, the limits the case meshes "
+                "meet) of the mesh file, or of each variant's hull mesh and wetted surface at rest");
   cmd->add_option("--export", o->export_path,
                   "write the mesh to FILE.vtk (legacy VTK) or FILE.stl (binary); with --variant "
                   "all one file per "

@@ -310,6 +310,23 @@ TEST_F(HullCli, MeshModeBoxStlMatchesClosedFormHydrostatics) {
   EXPECT_FALSE(j.contains("GZ"));  // a mesh alone has no centre of gravity
 }
 
+// --mesh-quality on a box of 10 x 4 x 3 m, two triangles per face: 12 panels, the most
+// elongated the halves of a 10 x 3 face, AR = √3 (10² + 3²)/(4 · 15) (mesh_quality.hpp),
+// named as in the file; the smallest the halves of a 4 x 3 face, 6 m².
+TEST_F(HullCli, MeshQualityOfABoxGivesItsClosedFormAspectRatiosAndNamesTheFacets) {
+  write_ascii_stl(path("box.stl"), box_triangles(10, 4, 3, 2, -1));
+  const json j = broach_json("--mesh '" + path("box.stl").string() + "' --mesh-quality --json");
+  EXPECT_EQ(j["mesh_panels"].get<double>(), 12);
+  EXPECT_NEAR(j["mesh_aspect_max"].get<double>(), std::sqrt(3.0) * 109.0 / 60.0, 1e-9);
+  EXPECT_NEAR(j["mesh_area_min_mm2"].get<double>(), 6e6, 1e-3);
+  EXPECT_EQ(j["mesh_too_elongated"].get<double>(), 0);
+  EXPECT_EQ(j["mesh_too_small"].get<double>(), 0);
+  const auto& worst = j["mesh_worst_panels"];
+  EXPECT_TRUE(worst["meets_limits"].get<bool>());
+  EXPECT_NE(worst["most_elongated"][0]["panel"].get<std::string>().find("facet"), std::string::npos)
+      << worst.dump();
+}
+
 // A WAMIT GDF wetted-surface mesh (open along z = 0, no lid) of the same box gives the
 // same volume: the waterline closes it.
 TEST_F(HullCli, MeshModeGdfOpenAtTheWaterlineIsClosedByTheWaterplane) {
