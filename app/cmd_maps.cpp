@@ -112,7 +112,7 @@ void draw_figures(const std::filesystem::path& index, const nlohmann::json& idx)
   if (rc != 0) {
     std::cerr << "broach: error: " << postproc::plot_script().string() << " failed (exit " << rc
               << "); the CSV files and " << index.string() << " are written\n";
-    std::exit(1);
+    throw CommandExit{1};
   }
   std::cout << "Figures (PNG and SVG) in " << index.parent_path().string() << ":\n";
   for (const auto& f : idx["figures"]) std::cout << "  " << f["name"].get<std::string>() << "\n";

@@ -45,7 +45,7 @@ void run(const SweepArgs& a) {
     return;
   }
   const auto r = sweep::run_sweep(o);
-  if (r.stop_signal) std::exit(128 + r.stop_signal);
+  if (r.stop_signal) throw CommandExit{128 + r.stop_signal};  // as the shell reports a signal
 }
 
 }  // namespace

@@ -9,6 +9,12 @@
 
 namespace broach::app {
 
+/// Ends a command with this exit code, its message (if any) already printed: main()
+/// returns it, so every exit goes through main's one place (no std::exit).
+struct CommandExit {
+  int code = 1;
+};
+
 /// --bem-cache DIR on a command that builds a craft: where the panel-method results (rest
 /// added mass, hydrodynamic database) are kept and reused. `dir` starts as the default
 /// folder (sweep::default_cache_dir()).

@@ -67,6 +67,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
+  } catch (const broach::app::CommandExit& e) {
+    return e.code;
   } catch (const broach::InputError& e) {
     for (const auto& i : e.issues()) std::cerr << "broach: error: " << i.where << ": " << i.message << "\n";
     return 2;
