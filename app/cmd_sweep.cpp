@@ -1,4 +1,5 @@
 // broach sweep: runs a sweep spec on a thread pool into an HDF5 results store.
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -19,20 +20,32 @@ struct SweepArgs {
   double progress_interval_s = 60;
 };
 
-// "--refine Fr=0.005": the tolerance, or an InputError naming the option.
-double refine_tolerance(const std::string& text) {
-  const std::string prefix = "Fr=";
-  double v = 0;
-  char tail = 0;
-  if (text.rfind(prefix, 0) != 0 || std::sscanf(text.c_str() + prefix.size(), "%lf%c", &v, &tail) != 1 ||
-      !(v > 0 && v <= 1))
-    throw InputError("--refine", "expected Fr=TOLERANCE with a tolerance in (0, 1] (refinement is along Fr), got \"" +
-                                     text + "\"");
-  return v;
+// "--refine Fr=0.005,lambda_over_L=0.05": read as the spec's "refine" object is, with the
+// option's name in place of its JSON path.
+sweep::Refinement refine_tolerances(const std::string& text) {
+  InputIssues issues;
+  nlohmann::json j = nlohmann::json::object();
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    const std::string item = text.substr(start, end - start);
+    start = end + 1;
+    const std::size_t eq = item.find('=');
+    double v = 0;
+    char tail = 0;
+    if (eq == std::string::npos || std::sscanf(item.c_str() + eq + 1, "%lf%c", &v, &tail) != 1)
+      issues.add("--refine", "expected AXIS=TOLERANCE (Fr=0.005; several with commas), got \"" + item + "\"");
+    else
+      j[item.substr(0, eq)] = v;
+  }
+  JsonReader r(j, "--refine", issues);
+  const sweep::Refinement out = sweep::parse_refinement(r);
+  issues.throw_if_any();
+  return out;
 }
 
 void run(const SweepArgs& a) {
-  const double refine = a.refine.empty() ? sweep::load_spec(a.spec).refine_Fr : refine_tolerance(a.refine);
+  const sweep::Refinement refine = a.refine.empty() ? sweep::load_spec(a.spec).refine : refine_tolerances(a.refine);
   sweep::SweepOptions o;
   o.spec_file = a.spec;
   o.output = a.output;
@@ -56,15 +69,17 @@ void run(const SweepArgs& a) {
                   d.calibration_note.c_str());
     else
       std::printf("no estimate: %s\n", d.calibration_note.c_str());
-    if (refine > 0)
-      std::printf("then refinement at Fr %g: its runs depend on the labels and are not counted (about "
-                  "log2(grid step / tolerance) runs per boundary and line)\n",
-                  refine);
+    for (const postproc::RefineCost& c : postproc::refinement_cost(sweep::load_spec(a.spec), refine))
+      std::printf("then refinement along %s to %g: its runs depend on the labels: %d per boundary on each of %zu "
+                  "lines (%zu runs, %.0f %% of the grid, for each boundary a line holds)\n",
+                  postproc::name(c.axis), c.tolerance, c.runs_per_boundary, c.lines,
+                  c.lines * static_cast<std::size_t>(c.runs_per_boundary),
+                  d.jobs_total ? 100.0 * static_cast<double>(c.lines) * c.runs_per_boundary / static_cast<double>(d.jobs_total) : 0.0);
     return;
   }
-  if (refine > 0) {
+  if (refine.any()) {
     const auto r = postproc::refine_sweep(o, refine);
-    std::cerr << "broach sweep: refinement at Fr " << refine << ": " << r.refined_runs << " runs beside the "
+    std::cerr << "broach sweep: refinement along " << postproc::refinement_text(refine) << ": " << r.refined_runs << " runs beside the "
               << r.grid_runs << " of the grid, " << r.rounds << " round" << (r.rounds == 1 ? "" : "s")
               << " this session\n";
     if (r.stop_signal) throw CommandExit{128 + r.stop_signal};
@@ -94,10 +109,11 @@ void add_sweep_command(CLI::App& app) {
                 "Store each force model's wrench with every trace (runs/<id>/forces; as \"run\": "
                 "{\"forces\": true} in the spec; docs/results-format.md)");
   cmd->add_option("--refine", args->refine,
-                  "Refine the boundaries along Fr to this tolerance: Fr=0.005 bisects every Fr interval "
-                  "whose labels (Tables 3 and 5) differ until it is at most 0.005 wide; the new runs go into "
-                  "the same store (as \"refine\": {\"Fr\": 0.005} in the spec; docs/sweep.md)")
-      ->type_name("Fr=TOL");
+                  "Refine the boundaries to a tolerance along Fr, lambda_over_L or H_over_lambda: Fr=0.005 "
+                  "bisects every Fr interval whose labels (Tables 3 and 5) differ until it is at most 0.005 "
+                  "wide; several axes with commas (Fr=0.005,lambda_over_L=0.05); the new runs go into the same "
+                  "store (as \"refine\": {\"Fr\": 0.005} in the spec; docs/sweep.md)")
+      ->type_name("AXIS=TOL[,AXIS=TOL]");
   cmd->add_flag("--dry-run", args->dry_run, "Print the job count and an estimated wall time; write nothing");
   cmd->add_option("--progress-every", args->progress_interval_s,
                   "Seconds between progress lines when stderr is not a terminal (default 60)")

@@ -163,11 +163,11 @@ CompareResult compare_sweeps(const SweepOutcomes& a, const SweepOutcomes& b,
           sh.from = any.from;
           sh.to = any.to;
           if (x) {
-            sh.Fr_a = x->Fr;
+            sh.Fr_a = x->at;
             sh.rule_a = x->rule;
           }
           if (y) {
-            sh.Fr_b = y->Fr;
+            sh.Fr_b = y->at;
             sh.rule_b = y->rule;
           }
           return sh;
@@ -177,8 +177,8 @@ CompareResult compare_sweeps(const SweepOutcomes& a, const SweepOutcomes& b,
           double best = std::numeric_limits<double>::infinity();
           for (std::size_t i = 0; i < la_.size(); ++i)
             for (std::size_t j = 0; j < lb_.size(); ++j)
-              if (!used_a[i] && !used_b[j] && std::abs(la_[i]->Fr - lb_[j]->Fr) < best) {
-                best = std::abs(la_[i]->Fr - lb_[j]->Fr);
+              if (!used_a[i] && !used_b[j] && std::abs(la_[i]->at - lb_[j]->at) < best) {
+                best = std::abs(la_[i]->at - lb_[j]->at);
                 bi = i;
                 bj = j;
               }

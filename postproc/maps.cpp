@@ -233,7 +233,7 @@ std::vector<Polyline> plane_boundaries(const Plane& p, LabelKind kind,
       if (b.kind != kind || b.rule == "U0 = c") continue;  // that one is the U0 = c line itself
       const std::string name = b.from + " → " + b.to;
       if (!points.count(name)) order.push_back(name);
-      points[name][x].push_back(b.Fr);
+      points[name][x].push_back(b.at);
     }
   }
   // Chains: a point continues the chain ending at the previous x nearest to it in Fr, if
@@ -281,6 +281,22 @@ std::vector<Polyline> plane_boundaries(const Plane& p, LabelKind kind,
       if (k) chains[k].name += " (" + std::to_string(k + 1) + ")";
       out.push_back(std::move(chains[k]));
     }
+  }
+  return out;
+}
+
+std::vector<std::pair<double, double>> refined_points_across(const Plane& p, LabelKind kind,
+                                                            const std::vector<GridLine>& across) {
+  double step = 0;
+  for (std::size_t i = 1; i < p.x_values.size(); ++i)
+    step = i == 1 ? p.x_values[1] - p.x_values[0] : std::min(step, p.x_values[i] - p.x_values[i - 1]);
+  std::vector<std::pair<double, double>> out;
+  const LineAxis along = p.axis == PlaneAxis::lambda_over_L ? LineAxis::lambda_over_L : LineAxis::H_over_lambda;
+  for (const GridLine& g : across) {
+    if (g.along != along || g.variant != p.variant || !same(g.heading_deg, p.heading_deg)) continue;
+    if (!same(p.axis == PlaneAxis::lambda_over_L ? g.H_over_lambda : g.lambda_over_L, p.fixed)) continue;
+    for (const Boundary& b : g.boundaries)
+      if (b.kind == kind && b.rule != "U0 = c" && b.above - b.below < step * (1 - 1e-9)) out.emplace_back(b.at, g.Fr);
   }
   return out;
 }
@@ -414,9 +430,9 @@ std::vector<ThresholdDistance> threshold_distances(const std::vector<GridLine>& 
       d.heading_deg = g.heading_deg;
       d.H_over_lambda = g.H_over_lambda;
       d.lambda_over_L = g.lambda_over_L;
-      d.Fr_simulated = capture->Fr;
+      d.Fr_simulated = capture->at;
       d.Fr_threshold = Fr;
-      d.grid_step_Fr = capture->Fr_above - capture->Fr_below;
+      d.grid_step_Fr = capture->above - capture->below;
       out.push_back(d);
     }
   }
@@ -466,6 +482,34 @@ void write_csv(const fs::path& file, const std::vector<std::string>& header,
   if (!out) throw std::runtime_error("writing " + file.string() + " failed (disk full?)");
 }
 
+void write_boundaries(const fs::path& file, const std::vector<GridLine>& lines, LineAxis along) {
+  std::vector<std::string> header = {"variant", "heading_deg"};
+  for (LineAxis a : {LineAxis::Fr, LineAxis::H_over_lambda, LineAxis::lambda_over_L})
+    if (a != along) header.push_back(name(a));
+  const std::string x = name(along);
+  for (const std::string& h : {std::string("kind"), std::string("from"), std::string("to"), x, x + "_below", x + "_above",
+                               std::string("rule")})
+    header.push_back(h);
+  std::vector<std::vector<std::string>> rows;
+  for (const GridLine& g : lines) {
+    std::vector<std::string> key = {g.variant, num(g.heading_deg)};
+    for (double v : {g.Fr, g.H_over_lambda, g.lambda_over_L})
+      if (!std::isnan(v)) key.push_back(num(v));
+    const auto add = [&](std::vector<std::string> tail) {
+      std::vector<std::string> r = key;
+      r.insert(r.end(), tail.begin(), tail.end());
+      rows.push_back(std::move(r));
+    };
+    if (g.points.empty()) continue;
+    const std::string lo = num(g.points.front().x);
+    add({"surf", "", g.first_surf, lo, "", lo, "lowest labelled grid point (begins at or below)"});
+    add({"broach", "", g.first_broach, lo, "", lo, "lowest labelled grid point (begins at or below)"});
+    for (const Boundary& b : g.boundaries)
+      add({name(b.kind), b.from, b.to, num(b.at), num(b.below), num(b.above), b.rule});
+  }
+  write_csv(file, header, rows);
+}
+
 MapsResult write_maps(const SweepOutcomes& sweep, const fs::path& dir,
                       const std::vector<ReferenceCurve>& reference, const BoundaryThresholds& t) {
   MapsResult res;
@@ -479,30 +523,19 @@ MapsResult write_maps(const SweepOutcomes& sweep, const fs::path& dir,
     write_csv(dir / "cells.csv", kCellHeader, rows);
     res.files.push_back(dir / "cells.csv");
   }
-  {
-    std::vector<std::vector<std::string>> rows;
-    for (const GridLine& g : res.lines) {
-      const std::vector<std::string> key = {g.variant, num(g.heading_deg), num(g.H_over_lambda),
-                                            num(g.lambda_over_L)};
-      const auto add = [&](std::vector<std::string> tail) {
-        std::vector<std::string> r = key;
-        r.insert(r.end(), tail.begin(), tail.end());
-        rows.push_back(std::move(r));
-      };
-      if (g.points.empty()) continue;
-      const std::string lo = num(g.points.front().Fr);
-      add({"surf", "", g.first_surf, lo, "", lo,
-           "lowest labelled grid point (begins at or below)"});
-      add({"broach", "", g.first_broach, lo, "", lo,
-           "lowest labelled grid point (begins at or below)"});
-      for (const Boundary& b : g.boundaries)
-        add({name(b.kind), b.from, b.to, num(b.Fr), num(b.Fr_below), num(b.Fr_above), b.rule});
-    }
-    write_csv(dir / "boundaries.csv",
-              {"variant", "heading_deg", "H_over_lambda", "lambda_over_L", "kind", "from", "to",
-               "Fr", "Fr_below", "Fr_above", "rule"},
-              rows);
-    res.files.push_back(dir / "boundaries.csv");
+  write_boundaries(dir / "boundaries.csv", res.lines, LineAxis::Fr);
+  res.files.push_back(dir / "boundaries.csv");
+  nlohmann::json boundary_files = {{"Fr", "boundaries.csv"}};
+  for (LineAxis axis : {LineAxis::lambda_over_L, LineAxis::H_over_lambda}) {
+    std::vector<GridLine> across;
+    for (GridLine& g : grid_lines(sweep.cells, t, axis))
+      if (g.points.size() >= 2) across.push_back(std::move(g));
+    if (across.empty()) continue;
+    const std::string file = std::string("boundaries_along_") + name(axis) + ".csv";
+    write_boundaries(dir / file, across, axis);
+    res.files.push_back(dir / file);
+    boundary_files[name(axis)] = file;
+    res.lines_across.insert(res.lines_across.end(), across.begin(), across.end());
   }
 
   res.threshold_distances = threshold_distances(res.lines, reference);
@@ -545,6 +578,9 @@ MapsResult write_maps(const SweepOutcomes& sweep, const fs::path& dir,
       for (const Polyline& l : plane_boundaries(p, *kind, res.lines))
         for (std::size_t i = 0; i < l.x.size(); ++i)
           rows.push_back({l.name, "boundary", num(l.x[i]), num(l.Fr[i])});
+      for (const auto& [x, Fr] : refined_points_across(p, *kind, res.lines_across))
+        rows.push_back({"found along " + std::string(p.axis == PlaneAxis::lambda_over_L ? "λ/L" : "H/λ"),
+                        "boundary_point", num(x), num(Fr)});
       for (const ReferenceCurve& r : reference) {
         if (!curve_on_plane(r, p)) continue;
         if (r.map != "any" && r.map != name(*kind)) continue;
@@ -604,6 +640,7 @@ MapsResult write_maps(const SweepOutcomes& sweep, const fs::path& dir,
       sweep.from_store ? "store summary (broach classify)" : "classified in memory";
   idx["cells_csv"] = "cells.csv";
   idx["boundaries_csv"] = "boundaries.csv";
+  idx["boundaries_along"] = boundary_files;
   idx["categories"] = {{"surf", {"none", "marginal", "surf-riding", "wave-blocking", "overtaking"}},
                        {"broach", {"none", "marginal", "broach"}}};
   idx["figures"] = figures;
@@ -648,10 +685,10 @@ void print_boundaries(std::ostream& os, const std::vector<GridLine>& lines) {
       os << "  " << g.variant << "  heading " << num(g.heading_deg) << "  H/λ "
          << num(g.H_over_lambda) << "  λ/L " << num(g.lambda_over_L) << "  " << name(k) << ": "
          << (k == LabelKind::surf ? g.first_surf : g.first_broach) << " from Fr "
-         << num(g.points.front().Fr);
+         << num(g.points.front().x);
       for (const auto& b : g.boundaries) {
         if (b.kind != k) continue;
-        os << " | " << b.to << " from Fr " << std::fixed << std::setprecision(4) << b.Fr
+        os << " | " << b.to << " from Fr " << std::fixed << std::setprecision(4) << b.at
            << std::defaultfloat << " [" << b.rule << "]";
       }
       os << "\n";

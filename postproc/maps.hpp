@@ -94,17 +94,28 @@ void print_threshold_distances(std::ostream& os, const std::vector<ThresholdDist
 
 struct MapsResult {
   nlohmann::json index;  ///< what figures.json holds
-  std::vector<GridLine> lines;
+  std::vector<GridLine> lines;         ///< along Fr
+  std::vector<GridLine> lines_across;  ///< along λ/L and H/λ, those with two points or more
   std::vector<ThresholdDistance> threshold_distances;  ///< also in threshold_distances.csv
   std::vector<std::filesystem::path> files;  ///< every CSV and JSON written
 };
 
-/// Writes DIR/cells.csv, DIR/boundaries.csv, per plane DIR/<plane>.csv, per figure
-/// DIR/<figure>_lines.csv, and DIR/figures.json (the index the plotting script reads);
-/// with "threshold" curves also DIR/threshold_distances.csv.
+/// Writes DIR/cells.csv, DIR/boundaries.csv (along Fr), DIR/boundaries_along_<axis>.csv
+/// for λ/L and H/λ where a line along them has two points or more, per plane
+/// DIR/<plane>.csv, per figure DIR/<figure>_lines.csv, and DIR/figures.json (the index
+/// the plotting script reads); with "threshold" curves also DIR/threshold_distances.csv.
 MapsResult write_maps(const SweepOutcomes& sweep, const std::filesystem::path& dir,
                       const std::vector<ReferenceCurve>& reference = {},
                       const BoundaryThresholds& t = {});
+
+/// The boundaries of `lines` (all along `along`) as CSV: the values held fixed, then kind,
+/// from, to, the boundary, the points either side (<axis>_below, <axis>_above) and the rule.
+void write_boundaries(const std::filesystem::path& file, const std::vector<GridLine>& lines, LineAxis along);
+
+/// The boundaries that refinement along a plane's x axis found (bracket narrower than the
+/// plane's x step), as (x, Fr) points of that plane.
+std::vector<std::pair<double, double>> refined_points_across(const Plane& p, LabelKind kind,
+                                                            const std::vector<GridLine>& across);
 
 /// The boundaries of every line, readable: one line per grid line of the sweep.
 void print_boundaries(std::ostream& os, const std::vector<GridLine>& lines);

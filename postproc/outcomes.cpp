@@ -83,19 +83,20 @@ Cell cell_of(const sweep::RunRecord& r, std::size_t row) {
   return c;
 }
 
-// Whether a row's Fr is one of the stored spec's grid (else a refinement run); every row
-// is a grid point when the stored spec cannot be read (the store's own checks report that).
-std::function<bool(double)> on_grid_of(const sweep::StoreHeader& h) {
+// Whether a row is a point of the stored spec's grid (else a refinement run); every row is
+// a grid point when the stored spec cannot be read (the store's own checks report that).
+std::function<bool(const sweep::RunRecord&)> on_grid_of(const sweep::StoreHeader& h) {
   const nlohmann::json c = nlohmann::json::parse(h.spec_canonical, nullptr, false);
   try {
     if (!c.is_discarded()) {
       const sweep::SweepSpec s = sweep::spec_from_canonical(c);
-      std::set<double> grid(s.Fr.begin(), s.Fr.end());
-      return [grid](double Fr) { return grid.count(Fr) > 0; };
+      return [s](const sweep::RunRecord& r) {
+        return sweep::on_grid(s, {r.variant, r.Fr, r.H_over_lambda, r.lambda_over_L, r.heading_deg});
+      };
     }
   } catch (const InputError&) {
   }
-  return [](double) { return true; };
+  return [](const sweep::RunRecord&) { return true; };
 }
 
 std::string issues_text(const classify::TraceError& e) {
@@ -117,7 +118,7 @@ SweepOutcomes classify_store(const fs::path& store, const classify::ClassifyPara
   for (std::size_t i = 0; i < contents.summary.size(); ++i) {
     const sweep::RunRecord& meta = contents.summary[i];
     Cell cell = cell_of(meta, i);
-    cell.on_grid = on_grid(meta.Fr);
+    cell.on_grid = on_grid(meta);
     const classify::ClassifyParams p =
         run_params(thresholds, out.constants, meta.Fr, meta.lambda_over_L, meta.heading_deg);
     cell.celerity_mps = p.celerity_mps;
@@ -153,7 +154,7 @@ SweepOutcomes load_outcomes(const fs::path& store, const classify::ClassifyParam
   const auto on_grid = on_grid_of(contents.header);
   for (std::size_t i = 0; i < contents.summary.size(); ++i) {
     Cell cell = cell_of(contents.summary[i], i);
-    cell.on_grid = on_grid(cell.Fr);
+    cell.on_grid = on_grid(contents.summary[i]);
     cell.surf = c.surf[i];
     cell.broach = c.broach[i];
     cell.labelled = !cell.surf.empty() && !cell.broach.empty();

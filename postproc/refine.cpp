@@ -1,50 +1,87 @@
 #include "postproc/refine.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <tuple>
 
 #include "solver/input_error.hpp"
 
 namespace broach::postproc {
 
-std::vector<sweep::RunPoint> refinement_points(const std::vector<Cell>& cells, double Fr_tolerance) {
-  using Key = std::tuple<std::string, double, double, double>;  // variant, heading, H/λ, λ/L
-  std::map<Key, std::set<double>> occupied;                    // every run's Fr, labelled or not
-  for (const Cell& c : cells) occupied[{c.variant, c.heading_deg, c.H_over_lambda, c.lambda_over_L}].insert(c.Fr);
-  std::vector<sweep::RunPoint> out;
-  for (const GridLine& line : grid_lines(cells)) {
-    std::set<double> mids;
-    for (const Boundary& b : line.boundaries) {
-      if (b.rule == "U0 = c") continue;
-      if (b.Fr_above - b.Fr_below <= Fr_tolerance * (1 + 1e-9)) continue;
-      const double m = sweep::round12(0.5 * (b.Fr_below + b.Fr_above));
-      if (m > b.Fr_below && m < b.Fr_above) mids.insert(m);
-    }
-    const auto& taken = occupied[{line.variant, line.heading_deg, line.H_over_lambda, line.lambda_over_L}];
-    for (double m : mids)
-      if (!taken.count(m)) out.push_back({line.variant, m, line.H_over_lambda, line.lambda_over_L, line.heading_deg});
+namespace {
+using Point = std::tuple<std::string, double, double, double, double>;  // variant, heading, H/λ, λ/L, Fr
+Point point_of(const Cell& c) { return {c.variant, c.heading_deg, c.H_over_lambda, c.lambda_over_L, c.Fr}; }
+Point point_of(const sweep::RunPoint& p) { return {p.variant, p.heading_deg, p.H_over_lambda, p.lambda_over_L, p.Fr}; }
+
+const std::pair<LineAxis, double sweep::Refinement::*> kAxes[] = {
+    {LineAxis::Fr, &sweep::Refinement::Fr},
+    {LineAxis::H_over_lambda, &sweep::Refinement::H_over_lambda},
+    {LineAxis::lambda_over_L, &sweep::Refinement::lambda_over_L}};
+}  // namespace
+
+std::vector<sweep::RunPoint> refinement_points(const std::vector<Cell>& cells, const sweep::Refinement& tolerance) {
+  std::set<Point> occupied;  // every run, labelled or not
+  for (const Cell& c : cells) occupied.insert(point_of(c));
+  std::set<Point> mids;
+  for (const auto& [axis, member] : kAxes) {
+    const double tol = tolerance.*member;
+    if (!(tol > 0)) continue;
+    for (const GridLine& line : grid_lines(cells, {}, axis))
+      for (const Boundary& b : line.boundaries) {
+        if (b.rule == "U0 = c") continue;
+        if (b.above - b.below <= tol * (1 + 1e-9)) continue;
+        const double m = sweep::round12(0.5 * (b.below + b.above));
+        if (!(m > b.below && m < b.above)) continue;
+        sweep::RunPoint p{line.variant, line.Fr, line.H_over_lambda, line.lambda_over_L, line.heading_deg};
+        (axis == LineAxis::Fr ? p.Fr : axis == LineAxis::H_over_lambda ? p.H_over_lambda : p.lambda_over_L) = m;
+        if (!occupied.count(point_of(p))) mids.insert(point_of(p));
+      }
   }
-  std::sort(out.begin(), out.end(), [](const sweep::RunPoint& a, const sweep::RunPoint& b) {
-    return std::tie(a.variant, a.heading_deg, a.H_over_lambda, a.lambda_over_L, a.Fr) <
-           std::tie(b.variant, b.heading_deg, b.H_over_lambda, b.lambda_over_L, b.Fr);
-  });
+  std::vector<sweep::RunPoint> out;  // in the order of Point: variant, heading, H/λ, λ/L, Fr
+  for (const auto& [variant, heading, H, L, Fr] : mids) out.push_back({variant, Fr, H, L, heading});
   return out;
 }
 
-RefineReport refine_sweep(const sweep::SweepOptions& options, double Fr_tolerance) {
+std::vector<RefineCost> refinement_cost(const sweep::SweepSpec& spec, const sweep::Refinement& tolerance) {
+  const auto values = [&](LineAxis a) -> const std::vector<double>& {
+    return a == LineAxis::Fr ? spec.Fr : a == LineAxis::H_over_lambda ? spec.H_over_lambda : spec.lambda_over_L;
+  };
+  std::vector<RefineCost> out;
+  for (const auto& [axis, member] : kAxes) {
+    const double tol = tolerance.*member;
+    if (!(tol > 0)) continue;
+    std::vector<double> v = values(axis);
+    std::sort(v.begin(), v.end());
+    double step = 0;
+    for (std::size_t i = 1; i < v.size(); ++i) step = i == 1 ? v[1] - v[0] : std::min(step, v[i] - v[i - 1]);
+    RefineCost c;
+    c.axis = axis;
+    c.tolerance = tol;
+    c.lines = v.empty() ? 0 : static_cast<std::size_t>(sweep::job_count(spec).value_or(0) / v.size());
+    c.runs_per_boundary = step > tol * (1 + 1e-9) ? static_cast<int>(std::ceil(std::log2(step / tol) - 1e-9)) : 0;
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::string refinement_text(const sweep::Refinement& tolerance) {
+  std::ostringstream o;
+  for (const auto& [axis, member] : kAxes)
+    if (tolerance.*member > 0) o << (o.tellp() > 0 ? ", " : "") << name(axis) << " " << tolerance.*member;
+  return o.str();
+}
+
+RefineReport refine_sweep(const sweep::SweepOptions& options, const sweep::Refinement& tolerance) {
   std::ostream& log = options.log ? *options.log : std::cerr;
   if (options.shard.n > 1)
     throw InputError("--shard", "refinement bisects along whole grid lines, so it runs unsharded: run the "
                                 "sharded grid without refinement, merge, then refine the merged store");
   RefineReport rep;
   rep.grid_runs = static_cast<std::size_t>(sweep::job_count(sweep::load_spec(options.spec_file)).value_or(0));
-  using Point = std::tuple<std::string, double, double, double, double>;  // variant, heading, H/λ, λ/L, Fr
-  const auto point_of = [](const Cell& c) {
-    return Point{c.variant, c.heading_deg, c.H_over_lambda, c.lambda_over_L, c.Fr};
-  };
   std::set<Point> known;  // the grid and the refinement rounds so far
   sweep::SweepOptions o = options;
   o.compact = false;
@@ -66,15 +103,15 @@ RefineReport refine_sweep(const sweep::SweepOptions& options, double Fr_toleranc
     std::vector<Cell> cells;
     for (const Cell& c : labelled.cells)
       if (known.count(point_of(c))) cells.push_back(c);
-    const std::vector<sweep::RunPoint> next = refinement_points(cells, Fr_tolerance);
+    const std::vector<sweep::RunPoint> next = refinement_points(cells, tolerance);
     if (next.empty()) break;
     log << "broach sweep: refinement round " << round + 1 << ": " << next.size()
-        << " runs bisecting the Fr intervals wider than " << Fr_tolerance << " where a label changes\n"
+        << " runs bisecting the intervals wider than " << refinement_text(tolerance) << " where a label changes\n"
         << std::flush;
     ++rep.rounds;
     for (const sweep::RunPoint& p : next) {
       o.extra_points.push_back(p);
-      known.insert({p.variant, p.heading_deg, p.H_over_lambda, p.lambda_over_L, p.Fr});
+      known.insert(point_of(p));
     }
   }
   o.compact = true;

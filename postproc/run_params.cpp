@@ -52,6 +52,8 @@ double celerity_froude(double lambda_over_L) {
   return std::sqrt(lambda_over_L / (2.0 * classify::kPi));
 }
 
+double celerity_lambda_over_L(double Fr) { return 2.0 * classify::kPi * Fr * Fr; }
+
 classify::ClassifyParams run_params(const classify::ClassifyParams& thresholds,
                                     const CaseConstants& c, double Fr, double lambda_over_L,
                                     double heading_deg) {

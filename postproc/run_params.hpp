@@ -26,6 +26,8 @@ double calm_speed_mps(double Fr, const CaseConstants& c);
 /// The Froude number at which the calm-water speed equals the wave celerity,
 /// Fr = sqrt((λ/L) / 2π): independent of Lpp and g.
 double celerity_froude(double lambda_over_L);
+/// Its inverse: the wave length whose celerity is the calm-water speed, λ/L = 2π Fr².
+double celerity_lambda_over_L(double Fr);
 
 /// ClassifyParams of one run: `thresholds` (every tolerance) with c, U0, χ_set = the run's
 /// heading, δmax from the case and λ (for the encounter count) filled in.

@@ -119,6 +119,11 @@ def draw_lines(ax, lines, legend, boundary_kinds=("boundary",), dashed_kinds=())
         ls = "--" if kind in dashed_kinds else "-"
         ax.plot(x, y, ls, color=colour, linewidth=1.6, marker="|", markersize=9, zorder=3, alpha=0.9)
         legend.append(Line2D([], [], linestyle=ls, color=colour, marker="|", label="boundary " + name))
+    # Boundaries that refinement along the horizontal axis found: points, not a chain.
+    for name, (kind, x, y) in polylines(lines, ("boundary_point",)).items():
+        ax.plot(x, y, linestyle="none", color="black", marker="_", markersize=11, markeredgewidth=2.0, zorder=4)
+        legend.append(Line2D([], [], linestyle="none", color="black", marker="_", markersize=11,
+                             markeredgewidth=2.0, label="boundary " + name))
     for j, (name, (kind, x, y)) in enumerate(polylines(lines, ("reference",)).items()):
         colour = REFERENCE_COLOURS[j % len(REFERENCE_COLOURS)]
         ax.plot(x, y, "--", color=colour, linewidth=2.0, zorder=3)

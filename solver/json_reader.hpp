@@ -46,6 +46,7 @@ class JsonReader {
 
   bool ok() const { return is_object_; }
   bool has(const std::string& key) const;
+  const std::string& path() const { return path_; }  ///< this object's JSON path
   std::string path_of(const std::string& key) const {
     return path_ + "/" + json_pointer_token(key);
   }

@@ -256,6 +256,7 @@ SweepReport run_sweep(const SweepOptions& opt) {
   const fs::path out = output_of(opt, spec);
   const StorePaths paths{out};
   std::vector<Job> jobs = expand(spec);
+  const std::size_t grid_jobs = jobs.size();
   std::set<std::string> job_ids;
   for (const auto& j : jobs) job_ids.insert(j.id);
   // A point off the grid becomes the next job, unless it is one already.
@@ -264,8 +265,8 @@ SweepReport run_sweep(const SweepOptions& opt) {
     if (job_ids.insert(j.id).second) jobs.push_back(std::move(j));
   };
   for (const RunPoint& p : opt.extra_points) {
-    if (!on_grid_line(spec, p))
-      throw std::logic_error("run_sweep: an extra point is not on a grid line of the spec");
+    if (!inside_grid(spec, p))
+      throw std::logic_error("run_sweep: an extra point lies outside the grid of the spec");
     add_point(p);
   }
   const int threads = thread_count(opt.threads);
@@ -307,7 +308,7 @@ SweepReport run_sweep(const SweepOptions& opt) {
     for (const auto& [id, loc] : found) {
       const RunPoint p{loc.meta.variant, loc.meta.Fr, loc.meta.H_over_lambda, loc.meta.lambda_over_L,
                        loc.meta.heading_deg};
-      if (!job_ids.count(id) && on_grid_line(spec, p) &&
+      if (!job_ids.count(id) && inside_grid(spec, p) &&
           job_id(spec, p.variant, p.Fr, p.H_over_lambda, p.lambda_over_L, p.heading_deg) == id)
         off_grid.emplace_back(loc.meta.job_index, p);
     }
@@ -359,7 +360,9 @@ SweepReport run_sweep(const SweepOptions& opt) {
   SignalGuard signals(opt.handle_signals);
   g_stop.store(0);
   log << "broach sweep: " << scope.size() << " jobs" << (opt.shard.n > 1 ? " in shard " + opt.shard.text() : "")
-      << " (" << jobs.size() << " in the spec), " << runs.size() << " already finished, " << pending.size()
+      << " (" << grid_jobs << " of the grid"
+      << (jobs.size() > grid_jobs ? ", " + std::to_string(jobs.size() - grid_jobs) + " refining it" : std::string())
+      << "), " << runs.size() << " already finished, " << pending.size()
       << " to run on " << threads << " thread" << (threads == 1 ? "" : "s") << " -> " << out.string() << "\n";
 
   std::map<std::string, VariantModels> models;

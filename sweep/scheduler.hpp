@@ -44,10 +44,10 @@ struct SweepOptions {
   /// Store each force model's wrench with every trace, as "run": {"forces": true} in the
   /// spec does (part of the spec key: a sweep is resumed with the same choice).
   bool forces = false;
-  /// Runs off the grid, on its lines along Fr (refinement, postproc/refine.hpp): jobs of
-  /// this sweep after the grid's, in this order. Runs of earlier sessions off the grid but
-  /// on its lines are kept in any case (after these, in their stored order): a resume never
-  /// drops a finished refinement run.
+  /// Runs off the grid but inside it (refinement, postproc/refine.hpp; spec.hpp's
+  /// inside_grid): jobs of this sweep after the grid's, in this order. Runs of earlier
+  /// sessions off the grid but inside it are kept in any case (after these, in their stored
+  /// order): a resume never drops a finished refinement run.
   std::vector<RunPoint> extra_points;
   /// false: leave OUT.h5 as an index into OUT.h5.parts (state "incomplete"), as between
   /// refinement rounds; true: compact it into one self-contained file at the end.

@@ -198,17 +198,7 @@ SweepSpec parse_spec(const json& j, const fs::path& base_dir, InputIssues& issue
     run->reject_unknown();
   }
 
-  if (auto refine = r.object("refine", false)) {
-    for (const char* axis : {"H_over_lambda", "lambda_over_L", "heading_deg"})
-      if (refine->has(axis)) {
-        refine->raw(axis);
-        issues.add(refine->path_of(axis), "refinement is along Fr only (the boundaries of the maps are found "
-                                          "along Fr); give \"Fr\": tolerance");
-      }
-    s.refine_Fr = refine->number("Fr", {.min = 0, .max = 1, .min_exclusive = true});
-    if (std::isnan(s.refine_Fr)) s.refine_Fr = 0;
-    refine->reject_unknown();
-  }
+  if (auto refine = r.object("refine", false)) s.refine = parse_refinement(*refine);
 
   const std::string out = r.string_or("output", "");
   if (!out.empty()) s.output = fs::path(out).is_absolute() ? fs::path(out) : base_dir / out;
@@ -354,13 +344,46 @@ std::vector<Job> expand(const SweepSpec& s) {
   return jobs;
 }
 
-bool on_grid_line(const SweepSpec& s, const RunPoint& p) {
-  auto in = [](const std::vector<double>& axis, double v) {
-    return std::find(axis.begin(), axis.end(), v) != axis.end();
+Refinement parse_refinement(JsonReader& r) {
+  Refinement out;
+  if (r.has("heading_deg")) {
+    r.raw("heading_deg");
+    r.issues().add(r.path_of("heading_deg"), "headings are not refined (the maps are drawn per heading); "
+                                             "refine along Fr, lambda_over_L or H_over_lambda");
+  }
+  const auto tolerance = [&](const char* axis, double max) {
+    const double v = r.number_or(axis, 0, {.min = 0, .max = max, .min_exclusive = true});
+    return std::isnan(v) ? 0.0 : v;
   };
+  out.Fr = tolerance("Fr", 1);
+  out.lambda_over_L = tolerance("lambda_over_L", 20);
+  out.H_over_lambda = tolerance("H_over_lambda", 1.0 / 7);
+  const bool named = r.has("Fr") || r.has("lambda_over_L") || r.has("H_over_lambda");
+  r.reject_unknown();
+  if (!named) r.issues().add(r.path(), "no axis to refine: give a tolerance for Fr, lambda_over_L or H_over_lambda");
+  return out;
+}
+
+namespace {
+bool is_grid_value(const std::vector<double>& axis, double v) {
+  return std::find(axis.begin(), axis.end(), v) != axis.end();
+}
+bool within(const std::vector<double>& axis, double v) {
+  const auto [lo, hi] = std::minmax_element(axis.begin(), axis.end());
+  return lo != axis.end() && v >= *lo && v <= *hi;
+}
+}  // namespace
+
+bool inside_grid(const SweepSpec& s, const RunPoint& p) {
   return std::find(s.variants.begin(), s.variants.end(), p.variant) != s.variants.end() &&
-         in(s.H_over_lambda, p.H_over_lambda) && in(s.lambda_over_L, p.lambda_over_L) &&
-         in(s.heading_deg, p.heading_deg) && p.Fr > 0 && p.Fr <= 3;
+         is_grid_value(s.heading_deg, p.heading_deg) && within(s.Fr, p.Fr) &&
+         within(s.H_over_lambda, p.H_over_lambda) && within(s.lambda_over_L, p.lambda_over_L);
+}
+
+bool on_grid(const SweepSpec& s, const RunPoint& p) {
+  return std::find(s.variants.begin(), s.variants.end(), p.variant) != s.variants.end() &&
+         is_grid_value(s.heading_deg, p.heading_deg) && is_grid_value(s.Fr, p.Fr) &&
+         is_grid_value(s.H_over_lambda, p.H_over_lambda) && is_grid_value(s.lambda_over_L, p.lambda_over_L);
 }
 
 Shard parse_shard(const std::string& text, const std::string& where) {

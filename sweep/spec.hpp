@@ -23,16 +23,19 @@
 //                               --forces` sets it too); enters the id and the spec key only
 //                               when true, so specs without it keep their ids
 //     },
-//     "refine": {"Fr": 0.005},                    optional: boundary refinement (below)
+//     "refine": {"Fr": 0.005},                    optional: boundary refinement (below);
+//                                                 also "lambda_over_L", "H_over_lambda"
 //     "output": "fig11.h5"                        relative to the spec file; -o overrides
 //   }
 //
-// Refinement (postproc/refine.hpp, docs/sweep.md): after the grid, along every grid line
-// (variant, heading, H/lambda, lambda/L fixed) each Fr interval whose two ends carry
-// different labels (Table 3 or Table 5) is bisected, round after round, until it is no
-// wider than refine.Fr, in (0, 1]. The new runs are ordinary jobs of the same sweep (the
-// same ids for the same points), kept in the store's summary after the grid's; the
-// tolerance is not part of the spec key, so a finished sweep can be refined later.
+// Refinement (postproc/refine.hpp, docs/sweep.md): after the grid, along every line of
+// each axis named (Fr: variant, heading, H/lambda and lambda/L fixed; likewise for the
+// others) each interval whose two ends carry different labels (Table 3 or Table 5) is
+// bisected, round after round, until it is no wider than that axis's tolerance: Fr in
+// (0, 1], lambda_over_L in (0, 20], H_over_lambda in (0, 1/7]. The new runs are ordinary
+// jobs of the same sweep (the same ids for the same points), kept in the store's summary
+// after the grid's; the tolerances are not part of the spec key, so a finished sweep can
+// be refined later.
 //
 // A range is inclusive of `to` within 1e-9 of a step; its values are rounded to 12
 // significant digits (0.1 + 2 * 0.1 is stored as 0.3), so ids do not depend on how the
@@ -46,6 +49,7 @@
 
 #include "solver/case.hpp"
 #include "solver/input_error.hpp"
+#include "solver/json_reader.hpp"
 
 namespace broach::sweep {
 
@@ -59,6 +63,13 @@ struct RunOptions {
   bool forces = false;  ///< store each force model's wrench with the trace (runs/<id>/forces)
 };
 
+/// Boundary refinement tolerances, one per axis along which intervals are bisected; 0: that
+/// axis is not refined.
+struct Refinement {
+  double Fr = 0, H_over_lambda = 0, lambda_over_L = 0;
+  bool any() const { return Fr > 0 || H_over_lambda > 0 || lambda_over_L > 0; }
+};
+
 struct SweepSpec {
   std::filesystem::path file;       ///< the spec file (empty when parsed in memory)
   std::string source_text;          ///< the spec file as written
@@ -70,7 +81,7 @@ struct SweepSpec {
   std::vector<std::string> variants;
   std::vector<double> Fr, H_over_lambda, lambda_over_L, heading_deg;
   RunOptions run;
-  double refine_Fr = 0;             ///< refinement tolerance in Fr; 0: none
+  Refinement refine;                ///< none unless the spec has a "refine" section
   std::filesystem::path output;     ///< resolved; empty if the spec names none
   std::string solver_version;
 
@@ -93,6 +104,10 @@ std::optional<std::uint64_t> job_count(const SweepSpec& spec);
 
 /// Why the spec holds too many runs (naming every axis and its length), or empty.
 std::string job_count_problem(const SweepSpec& spec);
+
+/// The "refine" object of a spec (or of --refine): each axis's tolerance checked against
+/// its range, unknown keys and an object naming no axis recorded.
+Refinement parse_refinement(JsonReader& refine);
 
 /// Reads, checks and resolves a spec; InputError with every issue.
 SweepSpec load_spec(const std::filesystem::path& file,
@@ -132,9 +147,13 @@ struct RunPoint {
 /// The job of `point` at position `index` (its id as job_id gives it, its cost as expand's).
 Job job_at(const SweepSpec& spec, const RunPoint& point, std::size_t index);
 
-/// Whether `point` lies on a grid line of the spec along Fr: its variant, H/lambda,
-/// lambda/L and heading are grid values (its Fr may be anything in range).
-bool on_grid_line(const SweepSpec& spec, const RunPoint& point);
+/// Whether `point` may be a refinement run of the spec: its variant and heading are grid
+/// values, and its Fr, H/lambda and lambda/L each lie within that axis's grid (from its
+/// lowest to its highest value).
+bool inside_grid(const SweepSpec& spec, const RunPoint& point);
+
+/// Whether `point` is a point of the grid itself (every value a grid value).
+bool on_grid(const SweepSpec& spec, const RunPoint& point);
 
 /// v rounded to 12 significant digits, as grid values are (0.1 + 2 * 0.1 -> 0.3).
 double round12(double v);

@@ -13,7 +13,7 @@ namespace {
 
 LinePoint surf_point(double Fr, const std::string& label, double mean_pct, double peak) {
   LinePoint p;
-  p.Fr = Fr;
+  p.x = Fr;
   p.surf = label;
   p.broach = "none";
   p.mean_speed_vs_celerity_pct = mean_pct;
@@ -59,7 +59,7 @@ TEST(BoundaryExtraction, SyntheticMapWithKnownBoundariesIsInterpolatedExactly) {
     for (const auto& b : lines[0].boundaries) by_to[b.to] = b;
     SCOPED_TRACE("lambda/L = " + std::to_string(L));
     ASSERT_TRUE(by_to.count("marginal"));
-    EXPECT_NEAR(by_to["marginal"].Fr, Fr_m, 1e-12);
+    EXPECT_NEAR(by_to["marginal"].at, Fr_m, 1e-12);
     EXPECT_EQ(by_to["marginal"].rule, "peak_speed_over_celerity = 0.9");
     // The capture begins at Fr_s, as surf-riding, or as wave-blocking when the first captured
     // grid point is already above U0 = c (λ/L = 1: Fr_s = 0.36, grid point 0.40 > 0.399).
@@ -69,11 +69,11 @@ TEST(BoundaryExtraction, SyntheticMapWithKnownBoundariesIsInterpolatedExactly) {
     for (double Fr : Frs)
       if (Fr > Fr_s) first_captured = std::min(first_captured, Fr);
     EXPECT_EQ(capture.to, first_captured > Fr_c ? "wave-blocking" : "surf-riding");
-    EXPECT_NEAR(capture.Fr, Fr_s, 1e-12);
+    EXPECT_NEAR(capture.at, Fr_s, 1e-12);
     EXPECT_EQ(capture.rule, "mean_speed_over_celerity = 0.99");
     if (capture.to == "surf-riding") {
       ASSERT_TRUE(by_to.count("wave-blocking"));
-      EXPECT_DOUBLE_EQ(by_to["wave-blocking"].Fr, Fr_c);
+      EXPECT_DOUBLE_EQ(by_to["wave-blocking"].at, Fr_c);
       EXPECT_EQ(by_to["wave-blocking"].rule, "U0 = c");
     }
     EXPECT_EQ(lines[0].first_surf, "none");
@@ -91,11 +91,11 @@ TEST(BoundaryExtraction, BroachBeginsWhereMaxHeadingDeviationCrossesTwentyDegree
   }
   pts[2].max_heading_dev_deg = 26;  // 14 at 0.4, 26 at 0.5: 20° at Fr = 0.45
   pts[2].broach = "broach";
-  const auto b = line_boundaries(LabelKind::broach, pts, 1.2);
+  const auto b = line_boundaries(LabelKind::broach, pts, celerity_froude(1.2));
   ASSERT_EQ(b.size(), 1u);
   EXPECT_EQ(b[0].from, "none");
   EXPECT_EQ(b[0].to, "broach");
-  EXPECT_NEAR(b[0].Fr, 0.45, 1e-12);
+  EXPECT_NEAR(b[0].at, 0.45, 1e-12);
   EXPECT_EQ(b[0].rule, "max_heading_dev_deg = 20");
 }
 
@@ -107,12 +107,12 @@ TEST(BoundaryExtraction, MarginalToBroachIsTheMidpoint) {
   b.broach = "broach";
   a.max_heading_dev_deg = 25;
   b.max_heading_dev_deg = 30;
-  const auto r = line_boundaries(LabelKind::broach, {b, a}, 1.2);  // any order in
+  const auto r = line_boundaries(LabelKind::broach, {b, a}, celerity_froude(1.2));  // any order in
   ASSERT_EQ(r.size(), 1u);
-  EXPECT_DOUBLE_EQ(r[0].Fr, 0.375);
+  EXPECT_DOUBLE_EQ(r[0].at, 0.375);
   EXPECT_EQ(r[0].rule, "midpoint");
-  EXPECT_DOUBLE_EQ(r[0].Fr_below, 0.35);
-  EXPECT_DOUBLE_EQ(r[0].Fr_above, 0.40);
+  EXPECT_DOUBLE_EQ(r[0].below, 0.35);
+  EXPECT_DOUBLE_EQ(r[0].above, 0.40);
 }
 
 // A label change the metric does not explain (a capture lost to the 5 % band while the mean
@@ -120,9 +120,9 @@ TEST(BoundaryExtraction, MarginalToBroachIsTheMidpoint) {
 TEST(BoundaryExtraction, MetricThatDoesNotBracketTheThresholdFallsBackToTheMidpoint) {
   const auto r = line_boundaries(
       LabelKind::surf,
-      {surf_point(0.3, "marginal", -0.5, 0.97), surf_point(0.4, "surf-riding", -0.2, 1.0)}, 1.5);
+      {surf_point(0.3, "marginal", -0.5, 0.97), surf_point(0.4, "surf-riding", -0.2, 1.0)}, celerity_froude(1.5));
   ASSERT_EQ(r.size(), 1u);
-  EXPECT_DOUBLE_EQ(r[0].Fr, 0.35);
+  EXPECT_DOUBLE_EQ(r[0].at, 0.35);
   EXPECT_EQ(r[0].rule, "midpoint");
 }
 
@@ -130,9 +130,9 @@ TEST(BoundaryExtraction, MetricThatDoesNotBracketTheThresholdFallsBackToTheMidpo
 TEST(BoundaryExtraction, OvertakingBeginsWhereMeanSpeedReachesOnePointZeroOneC) {
   const auto r = line_boundaries(
       LabelKind::surf,
-      {surf_point(0.5, "wave-blocking", 0.0, 1.0), surf_point(0.6, "overtaking", 4.0, 1.1)}, 1.0);
+      {surf_point(0.5, "wave-blocking", 0.0, 1.0), surf_point(0.6, "overtaking", 4.0, 1.1)}, celerity_froude(1.0));
   ASSERT_EQ(r.size(), 1u);
-  EXPECT_NEAR(r[0].Fr, 0.525, 1e-12);  // 0 % → 4 % over 0.1: 1 % at a quarter
+  EXPECT_NEAR(r[0].at, 0.525, 1e-12);  // 0 % → 4 % over 0.1: 1 % at a quarter
   EXPECT_EQ(r[0].rule, "mean_speed_over_celerity = 1.01");
 }
 
@@ -154,7 +154,44 @@ TEST(BoundaryExtraction, UnlabelledCellsAreSkipped) {
   ASSERT_EQ(lines.size(), 1u);
   ASSERT_EQ(lines[0].points.size(), 2u);
   ASSERT_EQ(lines[0].boundaries.size(), 1u);
-  EXPECT_NEAR(lines[0].boundaries[0].Fr, 0.3, 1e-12);  // 0.8 at 0.2, 1.0 at 0.4: 0.9 at 0.3
+  EXPECT_NEAR(lines[0].boundaries[0].at, 0.3, 1e-12);  // 0.8 at 0.2, 1.0 at 0.4: 0.9 at 0.3
+}
+
+// Along λ/L at a fixed Fr the same rules hold in λ/L, and surf-riding turns into
+// wave-blocking where the celerity falls to U0: c = sqrt(gλ/2π) = U0 ⇔ λ/L = 2π Fr².
+// Synthetic: mean ū/c = 0.99 + 2 (λ/L − 1.3), so the capture begins at λ/L = 1.3 exactly.
+TEST(BoundaryExtraction, AlongWaveLengthTheCaptureAndTheCelerityLineAreExact) {
+  const double Fr = 0.5, L_c = 2 * std::acos(-1.0) * Fr * Fr;  // 1.5708
+  std::vector<Cell> cells;
+  for (double L : {1.0, 1.25, 1.5, 1.75, 2.0}) {
+    Cell c;
+    c.variant = "bare";
+    c.Fr = Fr;
+    c.H_over_lambda = 0.06;
+    c.lambda_over_L = L;
+    c.labelled = true;
+    c.broach = "none";
+    c.max_heading_dev_deg = 1;
+    const double mean = 0.99 + 2 * (L - 1.3);
+    c.mean_speed_vs_celerity_pct = 100 * (mean - 1);
+    c.peak_speed_over_celerity = 1;
+    // U0 > c on the short waves: wave-blocking when captured, surf-riding on the long ones.
+    c.surf = mean < 0.99 ? "marginal" : (L < L_c ? "wave-blocking" : "surf-riding");
+    cells.push_back(c);
+  }
+  const auto lines = grid_lines(cells, {}, LineAxis::lambda_over_L);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0].along, LineAxis::lambda_over_L);
+  EXPECT_EQ(lines[0].Fr, Fr);
+  EXPECT_TRUE(std::isnan(lines[0].lambda_over_L));
+  ASSERT_EQ(lines[0].boundaries.size(), 2u);
+  EXPECT_EQ(lines[0].boundaries[0].to, "wave-blocking");
+  EXPECT_NEAR(lines[0].boundaries[0].at, 1.3, 1e-12);
+  EXPECT_EQ(lines[0].boundaries[0].rule, "mean_speed_over_celerity = 0.99");
+  EXPECT_EQ(lines[0].boundaries[1].to, "surf-riding");
+  EXPECT_DOUBLE_EQ(lines[0].boundaries[1].at, L_c);
+  EXPECT_EQ(lines[0].boundaries[1].rule, "U0 = c");
+  EXPECT_DOUBLE_EQ(celerity_froude(celerity_lambda_over_L(Fr)), Fr);
 }
 
 }  // namespace

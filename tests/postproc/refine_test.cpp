@@ -31,12 +31,14 @@ Cell labelled_cell(double L, double Fr, const Field& f) {
 // Refines a grid Fr 0.20..0.60 step 0.05 on the given lines to `tol`, labelling each new
 // point with the field, as refine_sweep does with real runs; returns every cell.
 std::vector<Cell> refine(const std::vector<double>& lines, const Field& f, double tol, int* rounds) {
+  sweep::Refinement along_Fr;
+  along_Fr.Fr = tol;
   std::vector<Cell> cells;
   for (double L : lines)
     for (int i = 0; i <= 8; ++i) cells.push_back(labelled_cell(L, sweep::round12(0.20 + 0.05 * i), f));
   *rounds = 0;
   for (;;) {
-    const auto next = refinement_points(cells, tol);
+    const auto next = refinement_points(cells, along_Fr);
     if (next.empty()) break;
     ++*rounds;
     for (const auto& p : next) cells.push_back(labelled_cell(p.lambda_over_L, p.Fr, f));
@@ -79,7 +81,7 @@ TEST(BoundaryRefinement, BisectsEachBoundaryToTheToleranceWithLog2RunsPerBoundar
   }
   // The maps' boundaries (grid_lines) now come from the refined brackets.
   for (const GridLine& line : grid_lines(cells))
-    for (const Boundary& b : line.boundaries) EXPECT_LE(b.Fr_above - b.Fr_below, tol) << b.from << "->" << b.to;
+    for (const Boundary& b : line.boundaries) EXPECT_LE(b.above - b.below, tol) << b.from << "->" << b.to;
 }
 
 TEST(BoundaryRefinement, LinesWithoutALabelChangeGetNoRuns) {
@@ -114,7 +116,7 @@ TEST(BoundaryRefinement, AnUnlabelledRunInAnIntervalEndsItsBisection) {
   failed.surf = failed.broach = "";
   failed.status = "failed";
   cells.push_back(failed);
-  EXPECT_TRUE(refinement_points(cells, 0.005).empty());
+  EXPECT_TRUE(refinement_points(cells, {.Fr = 0.005}).empty());
 }
 
 TEST(BoundaryRefinement, NewPointsAreOrderedAndRoundedLikeGridValues) {
@@ -124,12 +126,66 @@ TEST(BoundaryRefinement, NewPointsAreOrderedAndRoundedLikeGridValues) {
   std::vector<Cell> cells;
   for (double L : {2.0, 1.0})
     for (int i = 0; i <= 8; ++i) cells.push_back(labelled_cell(L, sweep::round12(0.20 + 0.05 * i), f));
-  const auto next = refinement_points(cells, 0.005);
+  const auto next = refinement_points(cells, {.Fr = 0.005});
   ASSERT_EQ(next.size(), 2u);
   EXPECT_EQ(next[0].lambda_over_L, 1.0);
   EXPECT_EQ(next[1].lambda_over_L, 2.0);
   EXPECT_EQ(next[0].Fr, 0.325);  // exactly the decimal value, as a grid value would be
   EXPECT_EQ(next[1].Fr, 0.325);
+}
+
+// A boundary nearly parallel to the Fr axis: surf-riding for λ/L ≥ 1.4321 whatever Fr, so
+// no Fr line sees it, and along λ/L (grid step 0.25) four bisections bracket it to 0.025 on
+// every Fr line: 0.25 → 0.125 → 0.0625 → 0.03125 → 0.015625.
+TEST(BoundaryRefinement, AlongWaveLengthABoundaryParallelToTheFrAxisIsBracketed) {
+  const double L_b = 1.4321;
+  const Field f = [&](double L, double) {
+    return std::make_pair(std::string(L >= L_b ? "surf-riding" : "none"), std::string("none"));
+  };
+  std::vector<Cell> cells;
+  const std::vector<double> Frs = {0.3, 0.4, 0.5};
+  for (double Fr : Frs)
+    for (double L : {1.0, 1.25, 1.5, 1.75, 2.0}) cells.push_back(labelled_cell(L, Fr, f));
+  int rounds = 0;
+  sweep::Refinement tol;
+  tol.lambda_over_L = 0.025;
+  for (;;) {
+    const auto next = refinement_points(cells, tol);
+    if (next.empty()) break;
+    ++rounds;
+    for (const auto& p : next) {
+      EXPECT_EQ(p.H_over_lambda, 0.06);
+      cells.push_back(labelled_cell(p.lambda_over_L, p.Fr, f));
+    }
+  }
+  EXPECT_EQ(rounds, 4);
+  EXPECT_EQ(cells.size(), Frs.size() * (5 + 4));
+  // Along Fr nothing changes on any line, so an Fr tolerance alone adds nothing.
+  EXPECT_TRUE(refinement_points(cells, {.Fr = 0.005}).empty());
+  for (const GridLine& line : grid_lines(cells, {}, LineAxis::lambda_over_L)) {
+    ASSERT_EQ(line.boundaries.size(), 1u) << "Fr " << line.Fr;
+    EXPECT_LT(line.boundaries[0].below, L_b);
+    EXPECT_GE(line.boundaries[0].above, L_b);
+    EXPECT_LE(line.boundaries[0].above - line.boundaries[0].below, 0.025);
+  }
+}
+
+TEST(BoundaryRefinement, TheCostBeforeTheLabelsIsLinesTimesLog2StepOverTolerance) {
+  sweep::SweepSpec s;
+  s.variants = {"bare", "skegs"};
+  s.Fr = {0.2, 0.25, 0.3, 0.35, 0.4};
+  s.H_over_lambda = {0.03, 0.06};
+  s.lambda_over_L = {1.0, 1.5, 2.0};
+  s.heading_deg = {0, 20};
+  const auto cost = refinement_cost(s, {.Fr = 0.005, .lambda_over_L = 0.1});
+  ASSERT_EQ(cost.size(), 2u);
+  EXPECT_EQ(cost[0].axis, LineAxis::Fr);
+  EXPECT_EQ(cost[0].lines, 2u * 2 * 3 * 2);       // one line per variant, H/λ, λ/L, heading
+  EXPECT_EQ(cost[0].runs_per_boundary, 4);         // 0.05 / 0.005 = 10: ceil(log2 10)
+  EXPECT_EQ(cost[1].axis, LineAxis::lambda_over_L);
+  EXPECT_EQ(cost[1].lines, 2u * 5 * 2 * 2);
+  EXPECT_EQ(cost[1].runs_per_boundary, 3);         // 0.5 / 0.1 = 5: ceil(log2 5)
+  EXPECT_EQ(refinement_text({.Fr = 0.005, .lambda_over_L = 0.1}), "Fr 0.005, lambda_over_L 0.1");
 }
 
 }  // namespace

@@ -145,8 +145,9 @@ TEST(SweepSpec, RefineIsReadCheckedAndLeftOutOfTheKeyAndIds) {
     "run": {"duration_s": 4, "panels_along": 16}, "refine": {"Fr": 0.005}})";
   const SweepSpec base = spec_in(d, tiny_spec());
   const SweepSpec refined = spec_in(d, with, "refined.json");
-  EXPECT_EQ(refined.refine_Fr, 0.005);
-  EXPECT_EQ(base.refine_Fr, 0.0);
+  EXPECT_EQ(refined.refine.Fr, 0.005);
+  EXPECT_EQ(refined.refine.lambda_over_L, 0.0);
+  EXPECT_FALSE(base.refine.any());
   EXPECT_EQ(refined.key(), base.key());
   EXPECT_EQ(expand(refined).front().id, expand(base).front().id);
   // A refinement point is a job like a grid point: the same id for the same values.
@@ -155,9 +156,17 @@ TEST(SweepSpec, RefineIsReadCheckedAndLeftOutOfTheKeyAndIds) {
     if (g.Fr == 0.5 && g.lambda_over_L == 1.5 && g.heading_deg == 20) {
       EXPECT_EQ(j.id, g.id);
     }
-  EXPECT_TRUE(on_grid_line(base, {"bare", 0.4125, 0.06, 1.5, 20}));
-  EXPECT_FALSE(on_grid_line(base, {"bare", 0.4125, 0.06, 1.25, 20}));
-  EXPECT_FALSE(on_grid_line(base, {"skegs", 0.4125, 0.06, 1.5, 20}));
+  // Refinement points lie inside the grid: variant and heading of the grid, every other
+  // value between that axis's lowest and highest grid value.
+  EXPECT_TRUE(inside_grid(base, {"bare", 0.4125, 0.06, 1.5, 20}));
+  EXPECT_TRUE(inside_grid(base, {"bare", 0.4125, 0.06, 1.25, 20}));
+  EXPECT_TRUE(inside_grid(base, {"bare", 0.3, 0.06, 1.0625, 0}));
+  EXPECT_FALSE(inside_grid(base, {"bare", 0.4125, 0.06, 2.5, 20}));
+  EXPECT_FALSE(inside_grid(base, {"bare", 0.55, 0.06, 1.5, 20}));
+  EXPECT_FALSE(inside_grid(base, {"bare", 0.4, 0.06, 1.5, 10}));
+  EXPECT_FALSE(inside_grid(base, {"skegs", 0.4125, 0.06, 1.5, 20}));
+  EXPECT_TRUE(on_grid(base, {"bare", 0.5, 0.06, 1.5, 20}));
+  EXPECT_FALSE(on_grid(base, {"bare", 0.5, 0.06, 1.25, 20}));
   auto bad = [&](const std::string& refine) {
     std::string t = with;
     t.replace(t.find(R"({"Fr": 0.005})"), std::string(R"({"Fr": 0.005})").size(), refine);
@@ -165,8 +174,18 @@ TEST(SweepSpec, RefineIsReadCheckedAndLeftOutOfTheKeyAndIds) {
   };
   EXPECT_TRUE(has_issue(bad(R"({"Fr": 0})"), "/refine/Fr", "out of range")) << joined(bad(R"({"Fr": 0})"));
   EXPECT_TRUE(has_issue(bad(R"({"Fr": 2})"), "/refine/Fr", "out of range"));
-  EXPECT_TRUE(has_issue(bad(R"({})"), "/refine/Fr", "missing"));
-  EXPECT_TRUE(has_issue(bad(R"({"Fr": 0.01, "lambda_over_L": 0.05})"), "/refine/lambda_over_L", "along Fr only"));
+  EXPECT_TRUE(has_issue(bad(R"({})"), "/refine", "no axis to refine"));
+  EXPECT_TRUE(has_issue(bad(R"({"lambda_over_L": 21})"), "/refine/lambda_over_L", "out of range"));
+  EXPECT_TRUE(has_issue(bad(R"({"H_over_lambda": 0.2})"), "/refine/H_over_lambda", "out of range"));
+  EXPECT_TRUE(has_issue(bad(R"({"Fr": 0.01, "heading_deg": 5})"), "/refine/heading_deg", "not refined"));
+  const SweepSpec both = spec_in(d, [&] {
+    std::string t = with;
+    t.replace(t.find(R"({"Fr": 0.005})"), 13, R"({"Fr": 0.005, "lambda_over_L": 0.05})");
+    return t;
+  }(), "both.json");
+  EXPECT_EQ(both.refine.Fr, 0.005);
+  EXPECT_EQ(both.refine.lambda_over_L, 0.05);
+  EXPECT_EQ(both.key(), base.key());
   EXPECT_TRUE(has_issue(bad(R"({"Fr": 0.01, "Frr": 1})"), "/refine/Frr", "unknown"));
 }
 

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <random>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "sweep_test_util.hpp"
@@ -185,10 +186,10 @@ TEST(SweepCli, RefineAddsRunsWhereLabelsChangeAndAResumeWithoutItKeepsThem) {
   r = run_broach({"sweep", (d / "spec.json").string(), "-o", out.string(), "--resume"}, d);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(read_store(out, true).summary.size(), refined) << r.err;
-  // Shards, and tolerances that are not Fr=T with T in (0, 1].
+  // Shards, tolerances out of their axis's range, axes that are not refined, no number.
   for (const auto& args : std::vector<std::vector<std::string>>{
-           {"--refine", "Fr=0.01", "--shard", "1/2"}, {"--refine", "Fr=0"}, {"--refine", "lambda_over_L=0.1"},
-           {"--refine", "Fr=abc"}}) {
+           {"--refine", "Fr=0.01", "--shard", "1/2"}, {"--refine", "Fr=0"}, {"--refine", "lambda_over_L=30"},
+           {"--refine", "Fr=0.01,heading_deg=5"}, {"--refine", "Fr=abc"}, {"--refine", "Fr"}, {"--refine", "Frr=0.1"}}) {
     std::vector<std::string> a = {"sweep", (d / "spec.json").string(), "-o", (d / "bad.h5").string()};
     a.insert(a.end(), args.begin(), args.end());
     r = run_broach(a, d);
@@ -196,6 +197,49 @@ TEST(SweepCli, RefineAddsRunsWhereLabelsChangeAndAResumeWithoutItKeepsThem) {
     EXPECT_NE(r.err.find(args.size() > 2 ? "--shard" : "--refine"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(d / "bad.h5"));
   }
+}
+
+TEST(SweepCli, RefineAlongWaveLengthBisectsTheLambdaIntervalsAndMapsListTheirBoundaries) {
+  const auto d = scratch();
+  write_text(d / "spec.json", std::string(R"({"case": ")") + kCase + R"(",
+    "grid": {"Fr": [0.4], "H_over_lambda": [0.06], "lambda_over_L": [1.0, 1.5, 2.0], "heading_deg": [0]},
+    "run": {"duration_s": 30}})");
+  const fs::path out = d / "r.h5";
+  auto r = run_broach({"sweep", (d / "spec.json").string(), "-o", out.string(), "-j2", "--refine",
+                       "lambda_over_L=0.125"}, d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto c = read_store(out, true);
+  ASSERT_GT(c.summary.size(), 3u) << "the labels change along lambda/L at Fr 0.4 (the test's premise)";
+  for (std::size_t i = 3; i < c.summary.size(); ++i) {
+    EXPECT_EQ(c.summary[i].Fr, 0.4);
+    EXPECT_NEAR(std::fmod(c.summary[i].lambda_over_L + 1e-9, 0.125), 0.0, 2e-9) << "a midpoint of the 0.5 grid";
+    EXPECT_NE(std::fmod(c.summary[i].lambda_over_L + 1e-9, 0.5), 0.0);
+  }
+  // A resume without --refine keeps the runs off the grid in lambda/L.
+  r = run_broach({"sweep", (d / "spec.json").string(), "-o", out.string(), "--resume"}, d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(read_store(out, true).summary.size(), c.summary.size()) << r.err;
+  r = run_broach({"maps", out.string(), "--out", (d / "m").string(), "--no-plots"}, d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string csv = read_text(d / "m" / "boundaries_along_lambda_over_L.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "variant,heading_deg,Fr,H_over_lambda,kind,from,to,lambda_over_L,lambda_over_L_below,"
+            "lambda_over_L_above,rule");
+  // Every boundary bracketed to the tolerance, except U0 = c (known exactly, not bisected).
+  std::istringstream rows(csv);
+  std::string row;
+  std::getline(rows, row);
+  int boundaries = 0;
+  while (std::getline(rows, row)) {
+    std::vector<std::string> f;
+    std::stringstream ss(row);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 11u) << row;
+    if (f[5].empty() || f[10] == "U0 = c") continue;
+    ++boundaries;
+    EXPECT_LE(std::stod(f[9]) - std::stod(f[8]), 0.125 + 1e-12) << row;
+  }
+  EXPECT_GT(boundaries, 0) << csv;
 }
 
 TEST(SweepCli, AnOutputFolderThatCannotBeWrittenIsExitTwoNotALockHeldByAnother) {
