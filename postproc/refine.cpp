@@ -30,7 +30,18 @@ std::vector<sweep::RunPoint> refinement_points(const std::vector<Cell>& cells, c
   for (const auto& [axis, member] : kAxes) {
     const double tol = tolerance.*member;
     if (!(tol > 0)) continue;
-    for (const GridLine& line : grid_lines(cells, {}, axis))
+    // Only the lines through a grid point: a midpoint along one axis is not the start of a
+    // line along another, or two axes would fill the plane between them.
+    const auto line_key = [axis = axis](const auto& x) {
+      return std::make_tuple(x.variant, x.heading_deg, axis == LineAxis::Fr ? 0.0 : x.Fr,
+                             axis == LineAxis::H_over_lambda ? 0.0 : x.H_over_lambda,
+                             axis == LineAxis::lambda_over_L ? 0.0 : x.lambda_over_L);
+    };
+    std::set<decltype(line_key(cells.front()))> grid_line;
+    for (const Cell& c : cells)
+      if (c.on_grid) grid_line.insert(line_key(c));
+    for (const GridLine& line : grid_lines(cells, {}, axis)) {
+      if (!grid_line.count(line_key(line))) continue;
       for (const Boundary& b : line.boundaries) {
         if (b.rule == "U0 = c") continue;
         if (b.above - b.below <= tol * (1 + 1e-9)) continue;
@@ -40,6 +51,7 @@ std::vector<sweep::RunPoint> refinement_points(const std::vector<Cell>& cells, c
         (axis == LineAxis::Fr ? p.Fr : axis == LineAxis::H_over_lambda ? p.H_over_lambda : p.lambda_over_L) = m;
         if (!occupied.count(point_of(p))) mids.insert(point_of(p));
       }
+    }
   }
   std::vector<sweep::RunPoint> out;  // in the order of Point: variant, heading, H/λ, λ/L, Fr
   for (const auto& [variant, heading, H, L, Fr] : mids) out.push_back({variant, Fr, H, L, heading});

@@ -28,6 +28,12 @@ Cell labelled_cell(double L, double Fr, const Field& f) {
   return c;
 }
 
+Cell refined_cell(double L, double Fr, const Field& f) {
+  Cell c = labelled_cell(L, Fr, f);
+  c.on_grid = false;
+  return c;
+}
+
 // Refines a grid Fr 0.20..0.60 step 0.05 on the given lines to `tol`, labelling each new
 // point with the field, as refine_sweep does with real runs; returns every cell.
 std::vector<Cell> refine(const std::vector<double>& lines, const Field& f, double tol, int* rounds) {
@@ -41,7 +47,7 @@ std::vector<Cell> refine(const std::vector<double>& lines, const Field& f, doubl
     const auto next = refinement_points(cells, along_Fr);
     if (next.empty()) break;
     ++*rounds;
-    for (const auto& p : next) cells.push_back(labelled_cell(p.lambda_over_L, p.Fr, f));
+    for (const auto& p : next) cells.push_back(refined_cell(p.lambda_over_L, p.Fr, f));
   }
   return cells;
 }
@@ -155,7 +161,7 @@ TEST(BoundaryRefinement, AlongWaveLengthABoundaryParallelToTheFrAxisIsBracketed)
     ++rounds;
     for (const auto& p : next) {
       EXPECT_EQ(p.H_over_lambda, 0.06);
-      cells.push_back(labelled_cell(p.lambda_over_L, p.Fr, f));
+      cells.push_back(refined_cell(p.lambda_over_L, p.Fr, f));
     }
   }
   EXPECT_EQ(rounds, 4);
@@ -168,6 +174,36 @@ TEST(BoundaryRefinement, AlongWaveLengthABoundaryParallelToTheFrAxisIsBracketed)
     EXPECT_GE(line.boundaries[0].above, L_b);
     EXPECT_LE(line.boundaries[0].above - line.boundaries[0].below, 0.025);
   }
+}
+
+// Both axes at once on a diagonal boundary (surf-riding for Fr ≥ 0.2 + 0.1 λ/L, between
+// grid points everywhere): each axis bisects only its lines through grid points, so the
+// runs are those of the two refinements apart, not a fill of the plane between them.
+TEST(BoundaryRefinement, TwoAxesRefineOnlyTheLinesThroughGridPointsAndDoNotFillThePlane) {
+  const Field f = [](double L, double Fr) {
+    return std::make_pair(std::string(Fr >= 0.2 + 0.1 * L + 0.0013 ? "surf-riding" : "none"), std::string("none"));
+  };
+  const auto grid = [&] {
+    std::vector<Cell> cells;
+    for (double L : {1.0, 1.25, 1.5, 1.75, 2.0})
+      for (int i = 0; i <= 8; ++i) cells.push_back(labelled_cell(L, sweep::round12(0.20 + 0.05 * i), f));
+    return cells;
+  };
+  const auto refine_with = [&](const sweep::Refinement& tol) {
+    std::vector<Cell> cells = grid();
+    for (int round = 0; round < 20; ++round) {
+      const auto next = refinement_points(cells, tol);
+      if (next.empty()) break;
+      for (const auto& p : next) cells.push_back(refined_cell(p.lambda_over_L, p.Fr, f));
+    }
+    return cells.size() - grid().size();
+  };
+  const std::size_t along_Fr = refine_with({.Fr = 0.005});
+  const std::size_t along_L = refine_with({.lambda_over_L = 0.03125});
+  const std::size_t both = refine_with({.Fr = 0.005, .lambda_over_L = 0.03125});
+  EXPECT_EQ(along_Fr, 5u * 4);  // one boundary on each of the 5 Fr lines, four bisections
+  EXPECT_GT(along_L, 0u);
+  EXPECT_EQ(both, along_Fr + along_L);
 }
 
 TEST(BoundaryRefinement, TheCostBeforeTheLabelsIsLinesTimesLog2StepOverTolerance) {
