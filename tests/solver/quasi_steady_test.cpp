@@ -72,14 +72,16 @@ TEST(QuasiSteady, PaperCaseTrendsFrom20To40Degrees) {
   const double xi20 = h20.stable()->xi_over_lambda;
   EXPECT_GT(xi20, 0.0);
   EXPECT_LT(xi20, 0.5);
-  if (h40.stable()) {
-    EXPECT_LT(h40.stable()->xi_over_lambda, xi20);
-    EXPECT_LE(h40.stable()->N_steer_Nm, h20.stable()->N_steer_Nm * (1 + 1e-9));
-    EXPECT_GT(std::abs(h40.stable()->N_wave_Nm), std::abs(h20.stable()->N_wave_Nm));
-    std::printf("stable xi/lambda: 20 deg %.3f (|N_wave| %.0f, |N_steer| %.0f), 40 deg %.3f (|N_wave| %.0f, |N_steer| %.0f)\n",
-                xi20, std::abs(h20.stable()->N_wave_Nm), h20.stable()->N_steer_Nm, h40.stable()->xi_over_lambda,
-                std::abs(h40.stable()->N_wave_Nm), h40.stable()->N_steer_Nm);
-  }
+  // The paper's Figure 17 has a stable surge equilibrium at 40° too, nearer the quarter
+  // point (ξ/λ 0.35 against 0.43 at 20°), where the wave yaw moment exceeds the steering's.
+  ASSERT_NE(h40.stable(), nullptr);
+  EXPECT_LT(h40.stable()->xi_over_lambda, xi20);
+  EXPECT_LE(h40.stable()->N_steer_Nm, h20.stable()->N_steer_Nm * (1 + 1e-9));
+  EXPECT_GT(std::abs(h40.stable()->N_wave_Nm), std::abs(h20.stable()->N_wave_Nm));
+  EXPECT_GT(std::abs(h40.stable()->N_wave_Nm), h40.stable()->N_steer_Nm);
+  std::printf("stable xi/lambda: 20 deg %.3f (|N_wave| %.0f, |N_steer| %.0f), 40 deg %.3f (|N_wave| %.0f, |N_steer| %.0f)\n",
+              xi20, std::abs(h20.stable()->N_wave_Nm), h20.stable()->N_steer_Nm, h40.stable()->xi_over_lambda,
+              std::abs(h40.stable()->N_wave_Nm), h40.stable()->N_steer_Nm);
 }
 
 }  // namespace
