@@ -13,6 +13,7 @@ option(BROACH_SANITIZE "Build with address and undefined-behaviour sanitizers" O
 option(BROACH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BROACH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(BROACH_FUZZ "Link the fuzz targets with libFuzzer (clang only; scripts/fuzz)" OFF)
+option(BROACH_WERROR "Treat compiler warnings as errors (scripts/build sets it under CI)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -28,6 +29,9 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(broach_options INTERFACE)
 target_compile_features(broach_options INTERFACE cxx_std_20)
 target_compile_options(broach_options INTERFACE -Wall -Wextra -Wpedantic)
+if(BROACH_WERROR)
+  target_compile_options(broach_options INTERFACE -Werror)
+endif()
 # Determinism: no fused multiply-add contraction differences between code paths.
 target_compile_options(broach_options INTERFACE -ffp-contract=off)
 target_include_directories(broach_options INTERFACE ${PROJECT_SOURCE_DIR})

@@ -6,8 +6,8 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "gap/gap_report.hpp"
 #include "sweep/scheduler.hpp"
-#include "gap/model_gap.hpp"
 #include "solver/child_process.hpp"
 #include "solver/output_file.hpp"
 

@@ -146,15 +146,6 @@ Floated float_variant(const Case& c, const Variant& v, const MeshResolution& r) 
   return f;
 }
 
-// Trapezoidal area under the GZ curve from 0 to `to_deg` (points every 5 deg), m rad.
-double gz_area(const std::vector<GZPoint>& gz, double to_deg) {
-  double a = 0;
-  for (std::size_t i = 1; i < gz.size(); ++i)
-    if (gz[i].heel_rad <= to_deg * kDeg + 1e-12)
-      a += 0.5 * (gz[i].GZ_m + gz[i - 1].GZ_m) * (gz[i].heel_rad - gz[i - 1].heel_rad);
-  return a;
-}
-
 Report case_report(const Case& c, const std::vector<Floated>& fs_, const MeshResolution& r) {
   Report rep;
   const double rho = c.environment.rho_kg_m3;
@@ -276,35 +267,26 @@ Report case_report(const Case& c, const std::vector<Floated>& fs_, const MeshRes
                          [](const Floated& f) { return f.geom.transom_area_m2; }));
   hyd.rows.push_back(row(
       "TPC", "t/cm", "TPC_t_per_cm", 3,
-      [&](const Floated& f) { return rho * f.geom.rest.hs.waterplane_area_m2 / 1000.0 / 100.0; },
+      [&](const Floated& f) { return tonnes_per_cm(rho, f.geom.rest.hs.waterplane_area_m2); },
       "tonnes per cm of parallel sinkage"));
   hyd.rows.push_back(row(
       "MCT 1 cm", "t m/cm", "MCT_1cm_t_m_per_cm", 3,
       [&](const Floated& f) {
-        return rho * f.geom.rest.hs.volume_m3 / 1000.0 * f.geom.rest.GM_L_m / (100.0 * Lpp);
+        return moment_to_change_trim_1cm_t_m(rho, f.geom.rest.hs.volume_m3, f.geom.rest.GM_L_m, Lpp);
       },
       "displacement GM_L / (100 Lpp)"));
 
   Section stab{"Stability (GZ at constant displacement, free trim)", {}};
-  stab.rows.push_back(row("Maximum GZ", "m", "GZ_max_m", 3, [](const Floated& f) {
-    double m = 0;
-    for (const auto& g : f.gz) m = std::max(m, g.GZ_m);
-    return m;
-  }));
+  stab.rows.push_back(row("Maximum GZ", "m", "GZ_max_m", 3,
+                          [](const Floated& f) { return std::max(0.0, gz_maximum(f.gz).GZ_m); }));
   stab.rows.push_back(row(
       "Heel at maximum GZ", "deg", "heel_at_GZ_max_deg", 0,
-      [](const Floated& f) {
-        double m = -1e300, h = 0;
-        for (const auto& g : f.gz)
-          if (g.GZ_m > m) m = g.GZ_m, h = g.heel_rad;
-        return h / kDeg;
-      },
-      "on the 5 deg grid"));
+      [](const Floated& f) { return gz_maximum(f.gz).heel_rad / kDeg; }, "on the 5 deg grid"));
   stab.rows.push_back(row(
       "Area under GZ, 0-30 deg", "m rad", "GZ_area_0_30_m_rad", 4,
-      [](const Floated& f) { return gz_area(f.gz, 30); }, "trapezoidal, 5 deg steps"));
+      [](const Floated& f) { return gz_area_m_rad(f.gz, 30 * kDeg); }, "trapezoidal, 5 deg steps"));
   stab.rows.push_back(row("Area under GZ, 0-40 deg", "m rad", "GZ_area_0_40_m_rad", 4,
-                          [](const Floated& f) { return gz_area(f.gz, 40); }));
+                          [](const Floated& f) { return gz_area_m_rad(f.gz, 40 * kDeg); }));
 
   rep.sections = {parts, hyd, stab};
   for (const auto& f : fs_) rep.gz.push_back(f.gz);

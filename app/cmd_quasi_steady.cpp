@@ -2,13 +2,14 @@
 // (Figures 17 and 18; solver/quasi_steady.hpp, docs/quasi-steady.md).
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "app/commands.hpp"
+#include "solver/output_file.hpp"
 #include "sweep/scheduler.hpp"
 #include "solver/input_error.hpp"
 #include "solver/quasi_steady.hpp"
@@ -27,9 +28,9 @@ void add_quasi_steady_command(CLI::App& app) {
       "quasi-steady",
       "Quasi-steady analysis (paper section 5.2, Figures 17-18): the craft held at each xi/lambda\n"
       "while travelling with the wave, free to heave, pitch and roll: X_wave and -Delta X, N_wave and\n"
-      "-N_steer (nozzle at 23 deg), the stable longitudinal equilibrium and whether the steering\n"
-      "moment holds the wave moment there. Writes DIR/quasi_steady.csv and DIR/summary.json; draw\n"
-      "them with scripts/plot_quasi_steady.py DIR.");
+      "-N_steer (nozzle at the autopilot's limit, 23 deg in Table 4), the stable longitudinal\n"
+      "equilibrium and whether the steering moment holds the wave moment there. Writes\n"
+      "DIR/quasi_steady.csv and DIR/summary.json; draw them with scripts/plot_quasi_steady.py DIR.");
   cmd->add_option("case", o->case_file, "case JSON file")->required();
   cmd->add_option("--Fr", o->Fr, "calm-water Froude number (sets the jet), default 0.46");
   cmd->add_option("--H-over-lambda", o->steepness, "wave steepness, default 0.06");
@@ -62,15 +63,17 @@ void add_quasi_steady_command(CLI::App& app) {
     req.points = o->points;
     for (double h : o->headings_deg) req.headings_rad.push_back(h * deg);
     const QuasiSteadyResult r = quasi_steady(b, req);
-    std::filesystem::create_directories(o->out);
-    std::ofstream csv(std::filesystem::path(o->out) / "quasi_steady.csv");
-    if (!csv) throw InputError("--out", "cannot write into " + o->out);
+    std::error_code ec;
+    std::filesystem::create_directories(o->out, ec);
+    if (ec || !std::filesystem::is_directory(o->out)) throw InputError("--out", "cannot write into " + o->out);
+    std::ostringstream csv;
     csv << "heading_deg,xi_over_lambda,X_wave_N,minus_dX_N,N_wave_Nm,minus_N_steer_Nm,z_G_e_m,pitch_deg,roll_deg,converged\n"
         << std::setprecision(10);
     nlohmann::json sum = {{"case", c.name},         {"variant", o->variant},
                           {"Fr", r.Fr},             {"H_over_lambda", o->steepness},
                           {"lambda_over_L", o->lol}, {"calm_speed_mps", r.calm_speed_mps},
                           {"jet_setting", r.jet_setting}, {"celerity_mps", r.celerity_mps},
+                          {"delta_max_deg", r.delta_max_rad / deg},
                           {"xi_convention", "position of G ahead of a wave crest over lambda, [0, 1)"}};
     sum["headings"] = nlohmann::json::array();
     std::cout << "case " << c.name << ", Fr " << r.Fr << " (U0 " << r.calm_speed_mps << " m/s, n " << r.jet_setting
@@ -111,7 +114,9 @@ void add_quasi_steady_command(CLI::App& app) {
       std::cout << "\n" << std::defaultfloat;
       sum["headings"].push_back(hj);
     }
-    std::ofstream(std::filesystem::path(o->out) / "summary.json") << sum.dump(2) << "\n";
+    // Each file whole or not at all (output_file.hpp).
+    write_file_atomically(std::filesystem::path(o->out) / "quasi_steady.csv", csv.str());
+    write_file_atomically(std::filesystem::path(o->out) / "summary.json", sum.dump(2) + "\n");
   });
 }
 

@@ -1,7 +1,6 @@
 // broach run: one free-sailing run (paper section 5) of a case in regular waves.
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -83,7 +82,6 @@ void add_run_command(CLI::App& app) {
       r = simulate(b.craft, cond, settings_of(o->req));
     } else {
       // A one-run sweep: the same store, ids, provenance and crash safety as any sweep.
-      const std::filesystem::path spec_file = o->h5 + ".spec.json";
       nlohmann::json spec = {
           {"description", "broach run"},
           {"case", std::filesystem::absolute(o->case_file).string()},
@@ -93,25 +91,16 @@ void add_run_command(CLI::App& app) {
           {"run", {{"duration_s", o->req.duration_s}, {"dt_s", o->req.dt_s},
                    {"ramp_steps", o->req.ramp_steps}, {"trace_every", o->req.trace_every}}}};
       if (o->req.forces) spec["run"]["forces"] = true;
-      std::ofstream(spec_file) << spec.dump(2);
       sweep::SweepOptions so;
-      so.spec_file = spec_file;
+      so.spec_file = "broach run";
+      so.spec_text = spec.dump(2);
       so.output = o->h5;
       so.bem_cache = o->bem_cache;
       so.threads = 1;
-      try {
-        sweep::run_sweep(so);
-      } catch (...) {
-        std::filesystem::remove(spec_file);
-        throw;
-      }
-      std::filesystem::remove(spec_file);
+      sweep::run_sweep(so);
       const sweep::StoreContents sc = sweep::read_store(o->h5, true);
       const sweep::RunRecord& rec = sc.runs.begin()->second;
-      r.status = rec.status == "completed" ? RunStatus::completed
-                 : rec.status == "capsized" ? RunStatus::capsized
-                 : rec.status == "diverged" ? RunStatus::diverged
-                                            : RunStatus::failed;
+      r.status = parse_run_status(rec.status).value_or(RunStatus::failed);
       r.message = rec.message;
       r.end_time_s = rec.end_time_s;
       r.dt_s = rec.dt_s;

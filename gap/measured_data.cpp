@@ -107,6 +107,15 @@ const std::vector<std::string>& input_columns(TestType t) {
   }
 }
 
+std::string abscissa_column(TestType t) {
+  switch (t) {
+    case TestType::calm_water: return "Fr";
+    case TestType::steady_drift: return "beta_deg";
+    case TestType::heel: return "phi_deg";
+    default: return "omega_rad_s";
+  }
+}
+
 const std::vector<std::string>& value_columns(TestType t) {
   static const std::vector<std::string> calm{"resistance_N", "trim_deg", "sinkage_m"},
       drift{"Xp", "Yp", "Kp", "Np"}, heel{"Yp", "Kp", "Np"},

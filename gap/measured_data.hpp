@@ -35,6 +35,8 @@ bool is_oscillation(TestType t);
 
 /// The prescribed conditions of a point (Fr, beta_deg, ...), in file-format order.
 const std::vector<std::string>& input_columns(TestType t);
+/// The input a test's results are read against (Fr, beta_deg, phi_deg, omega_rad_s).
+std::string abscissa_column(TestType t);
 /// The measured quantities (resistance_N, ..., Xp, Yp, ...), in file-format order.
 const std::vector<std::string>& value_columns(TestType t);
 /// The fewest points a file must hold to enter a fit (3: a slope and its scatter).

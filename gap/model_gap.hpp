@@ -39,6 +39,10 @@ namespace broach::gap {
 
 /// A candidate physical effect: a named set of parameters (correction-block term names,
 /// or "k" for the form factor of the friction resistance).
+/// The parameter of the form-factor effect: a change of k in (1 + k) R_F, not a
+/// correction term of the manoeuvring model.
+inline constexpr const char* kFormFactorParameter = "k";
+
 struct Effect {
   std::string name;
   std::vector<std::string> parameters;
@@ -108,21 +112,6 @@ struct GapResult {
 
 /// Runs steps (a)-(e) on the rig (which is left with the extras it had on entry).
 GapResult run_gap(CaptiveRig& rig, std::vector<TestTable> measured, const GapOptions& opt);
-
-/// {"gap_before","gap_after","heldout_before","heldout_after","effects":[...]} plus the
-/// parts, the candidates and the notes.
-nlohmann::json gap_json(const GapResult& r);
-
-/// Writes out_dir/{report.md, gap.json, points.csv} and, if python3 with matplotlib runs,
-/// the PNG plots (scripts/plot_gap.py); returns the report path. `plot_script` empty:
-/// no plots.
-std::filesystem::path write_gap_report(const GapResult& r, const std::filesystem::path& out_dir,
-                                       const std::string& case_label, const std::filesystem::path& corrections_file,
-                                       const std::filesystem::path& plot_script);
-
-/// The corrections file of the winner (save_corrections_file format); a form-factor change
-/// is stated in its description (the file format has no key for it).
-void save_gap_corrections(const GapResult& r, const std::filesystem::path& file, const std::string& description);
 
 /// Heel-coupling suppression (paper Figure 10): Y_phi, Y_phiaphi, N_phi, N_phiaphi (in that
 /// order) fitted by least squares to minus the model's own heel response Y'(phi), N'(phi)

@@ -93,7 +93,7 @@ RefineReport refine_sweep(const sweep::SweepOptions& options, const sweep::Refin
     throw InputError("--shard", "refinement bisects along whole grid lines, so it runs unsharded: run the "
                                 "sharded grid without refinement, merge, then refine the merged store");
   RefineReport rep;
-  rep.grid_runs = static_cast<std::size_t>(sweep::job_count(sweep::load_spec(options.spec_file)).value_or(0));
+  rep.grid_runs = static_cast<std::size_t>(sweep::job_count(sweep::spec_of(options)).value_or(0));
   std::set<Point> known;  // the grid and the refinement rounds so far
   sweep::SweepOptions o = options;
   o.compact = false;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "solver/case.hpp"
+#include "solver/control/autopilot.hpp"
 #include "solver/input_error.hpp"
 
 namespace broach::postproc {
@@ -29,8 +31,9 @@ CaseConstants case_constants(const std::string& case_text, const std::string& so
     return j.at(p).get<double>();
   };
   c.Lpp_m = number("/hull/Lpp_m", 0.0, true);
-  c.g_m_s2 = number("/environment/g_m_s2", 9.81, false);
-  c.nozzle_max_deg = number("/autopilot/max_deflection_deg", 23.0, false);
+  // The case's own defaults where a key is absent (solver/case.hpp, solver/control/autopilot.hpp).
+  c.g_m_s2 = number("/environment/g_m_s2", Environment{}.g_m_s2, false);
+  c.nozzle_max_deg = number("/autopilot/max_deflection_deg", kTable4MaxDeflectionDeg, false);
   if (issues.empty() && !(c.Lpp_m > 0)) issues.add(source + " /hull/Lpp_m", "must be > 0");
   if (issues.empty() && !(c.g_m_s2 > 0)) issues.add(source + " /environment/g_m_s2", "must be > 0");
   if (issues.empty() && !(c.nozzle_max_deg > 0 && c.nozzle_max_deg <= 90))

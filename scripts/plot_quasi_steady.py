@@ -3,10 +3,13 @@
 lines from broach's CSV files.
 
   plot_quasi_steady.py DIR                  DIR/quasi_steady.csv -> DIR/fig17_*.png, DIR/fig18_*.png
-  plot_quasi_steady.py --thresholds CSV OUT_PREFIX [--simulated FR_CAPTURE_CSV]
-                                            threshold lines (surf-threshold --csv) -> OUT_PREFIX_fig11.png
-                                            (H/lambda = 0.06, Fr vs lambda/L) and OUT_PREFIX_fig12.png
-                                            (lambda/L = 1.2, Fr vs H/lambda)
+  plot_quasi_steady.py --thresholds CSV OUT_PREFIX [--simulated BOUNDARIES_CSV] [--title TEXT]
+                                            threshold lines (broach surf-threshold --csv): one figure
+                                            per plane of the CSV, OUT_PREFIX_lambda_at_H<value>.png (Fr
+                                            against lambda/L at a fixed H/lambda) and
+                                            OUT_PREFIX_H_at_lambda<value>.png; with --simulated, the
+                                            capture boundaries of a `broach maps` boundaries.csv on the
+                                            same planes (heading 0, into surf-riding), as intervals
 
 Colours follow the paper: 20 deg blue, 40 deg green; other headings take the next colours.
 """
@@ -92,7 +95,9 @@ def plot_quasi_steady(d):
         nw = [float(r["N_wave_Nm"]) / 1e3 for r in rs]
         ns = [float(r["minus_N_steer_Nm"]) / 1e3 for r in rs]
         ax.plot(*closed(x, nw), "-", color=c, label="N_wave, %g deg" % h)
-        ax.plot(*closed(x, ns), "--", color=c, label="-N_steer (δ = 23°), %g deg" % h)
+        delta = summary.get("delta_max_deg")
+        ax.plot(*closed(x, ns), "--", color=c,
+                label="-N_steer (δ = %g°), %g deg" % (delta, h) if delta is not None else "-N_steer, %g deg" % h)
         e = eq.get(round(h, 6))
         if e and e.get("stable_xi_over_lambda") is not None:
             ax.axvline(e["stable_xi_over_lambda"], color=c, lw=0.8, ls=":")
@@ -107,50 +112,70 @@ def plot_quasi_steady(d):
     plt.close(fig)
 
 
-def plot_thresholds(path, prefix, simulated=None):
+def planes(rows):
+    """(x key, fixed key, fixed value) of every plane the rows cover with two points or more."""
+    out = []
+    for x_key, fixed_key in (("lambda_over_L", "H_over_lambda"), ("H_over_lambda", "lambda_over_L")):
+        xs = {}
+        for r in rows:
+            xs.setdefault(float(r[fixed_key]), set()).add(float(r[x_key]))
+        out += [(x_key, fixed_key, f) for f, v in sorted(xs.items()) if len(v) >= 2]
+    return out
+
+
+def capture_intervals(boundaries, x_key, fixed_key, fixed):
+    """(x, Fr_below, Fr_above) of each heading-0 boundary into surf-riding from a free-running
+    label (none, marginal, overtaking) on the plane: the surf-riding onset of the sweep."""
+    out = []
+    for b in boundaries:
+        if (b.get("kind") == "surf" and b.get("to") == "surf-riding" and b.get("from") in ("none", "marginal", "overtaking")
+                and float(b["heading_deg"]) == 0 and abs(float(b[fixed_key]) - fixed) < 1e-9):
+            out.append((float(b[x_key]), float(b["Fr_below"]), float(b["Fr_above"])))
+    return out
+
+
+def plot_thresholds(path, prefix, simulated=None, title="Surf-riding thresholds"):
     rows = [r for r in read_rows(path) if r["status"] == "ok"]
     sim = read_rows(simulated) if simulated else []
-
-    def line(rs, key, field):
-        pts = sorted((float(r[key]), float(r[field])) for r in rs)
-        return [p[0] for p in pts], [p[1] for p in pts]
-
-    for name, key, fixed_key, fixed, xlabel in (
-            ("fig11", "lambda_over_L", "H_over_lambda", 0.06, "λ/L"),
-            ("fig12", "H_over_lambda", "lambda_over_L", 1.2, "H/λ")):
-        rs = [r for r in rows if abs(float(r[fixed_key]) - fixed) < 1e-9]
-        if not rs:
-            continue
+    written = []
+    for x_key, fixed_key, fixed in planes(rows):
+        rs = sorted((r for r in rows if abs(float(r[fixed_key]) - fixed) < 1e-9), key=lambda r: float(r[x_key]))
         fig, ax = plt.subplots(figsize=(6.5, 4.5))
         for field, style, label in (("Fr_celerity", "k:", "U = c"),
                                     ("Fr_saddle_node", "C1--", "saddle-node"),
                                     ("Fr_heteroclinic", "C0-", "heteroclinic (exact)"),
                                     ("Fr_melnikov", "C2-.", "Melnikov")):
-            x, y = line(rs, key, field)
-            ax.plot(y, x, style, label=label)
-        for s in sim:
-            if abs(float(s[fixed_key]) - fixed) < 1e-9:
-                ax.errorbar([0.5 * (float(s["Fr_surging"]) + float(s["Fr_captured"]))], [float(s[key])],
-                            xerr=[[0.5 * (float(s["Fr_captured"]) - float(s["Fr_surging"]))]], fmt="s", color="C3",
-                            label="broach run: capture starts")
+            ax.plot([float(r[field]) for r in rs], [float(r[x_key]) for r in rs], style, label=label)
+        for i, (x, lo, hi) in enumerate(capture_intervals(sim, x_key, fixed_key, fixed)):
+            ax.errorbar([0.5 * (lo + hi)], [x], xerr=[[0.5 * (hi - lo)]], fmt="s", color="C3",
+                        label="sweep: surf-riding begins" if i == 0 else None)
         ax.set_xlabel("Fr (calm-water speed of the jet setting)")
-        ax.set_ylabel(xlabel)
-        ax.set_title("KNRM Concept 2 surf-riding thresholds, %s = %g" % (fixed_key.replace("_over_", "/"), fixed),
-                     fontsize=9)
-        ax.set_xlim(0.15, 0.65)
+        ax.set_ylabel("λ/L" if x_key == "lambda_over_L" else "H/λ")
+        ax.set_title("%s, %s = %g" % (title, "H/λ" if fixed_key == "H_over_lambda" else "λ/L", fixed), fontsize=9)
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3)
         fig.tight_layout()
-        fig.savefig("%s_%s.png" % (prefix, name), dpi=130)
+        name = "%s_%s_at_%s%g.png" % (prefix, "lambda" if x_key == "lambda_over_L" else "H",
+                                      "H" if fixed_key == "H_over_lambda" else "lambda", fixed)
+        fig.savefig(name, dpi=130)
         plt.close(fig)
+        written.append(name)
+    return written
 
 
 def main(argv):
     if len(argv) >= 3 and argv[0] == "--thresholds":
-        sim = None
-        if "--simulated" in argv:
-            sim = argv[argv.index("--simulated") + 1]
-        plot_thresholds(argv[1], argv[2], sim)
+        opts = {}
+        rest = argv[3:]
+        while rest:
+            if rest[0] not in ("--simulated", "--title") or len(rest) < 2:
+                print(__doc__, file=sys.stderr)
+                return 2
+            opts[rest[0]] = rest[1]
+            rest = rest[2:]
+        for name in plot_thresholds(argv[1], argv[2], opts.get("--simulated"),
+                                    opts.get("--title", "Surf-riding thresholds")):
+            print(name)
         return 0
     if len(argv) == 1:
         plot_quasi_steady(argv[0])

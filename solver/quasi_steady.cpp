@@ -16,6 +16,7 @@ const QuasiSteadyEquilibrium* QuasiSteadyHeading::stable() const {
 
 QuasiSteadyResult quasi_steady(const BuiltCraft& b, const QuasiSteadyRequest& req) {
   const Craft& craft = b.craft;
+  const double delta_max_rad = std::isnan(req.delta_max_rad) ? craft.autopilot.max_deflection_rad : req.delta_max_rad;
   int jet = -1;
   for (std::size_t i = 0; i < craft.forces.size(); ++i)
     if (craft.forces[i]->name() == "waterjet") jet = static_cast<int>(i);
@@ -26,6 +27,7 @@ QuasiSteadyResult quasi_steady(const BuiltCraft& b, const QuasiSteadyRequest& re
   out.Fr = req.Fr;
   out.calm_speed_mps = calm.speed_mps;
   out.jet_setting = calm.jet_setting;
+  out.delta_max_rad = delta_max_rad;
   RegularWave wave;
   wave.length_m = req.lambda_over_L * craft.Lpp_m;
   wave.height_m = req.H_over_lambda * wave.length_m;
@@ -102,7 +104,7 @@ QuasiSteadyResult quasi_steady(const BuiltCraft& b, const QuasiSteadyRequest& re
       pj.state = guess_on;
       pj.state.position_e.x() = q.xi_over_lambda * wave.length_m;
       pj.controls.jet_setting = calm.jet_setting;
-      pj.controls.nozzle_rad = (q.N_wave_Nm >= 0 ? 1.0 : -1.0) * req.delta_max_rad;
+      pj.controls.nozzle_rad = (q.N_wave_Nm >= 0 ? 1.0 : -1.0) * delta_max_rad;
       EquilibriumSolution sj = solve_equilibrium(craft, pj);
       if (!sj.converged) {
         pj.state = so.state;

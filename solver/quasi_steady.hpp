@@ -23,6 +23,7 @@
 // Longitudinal equilibrium: X_wave(xi) + Delta X = 0, i.e. X_wave = -Delta X (Figure 17);
 // stable where dX_wave/dxi < 0 (a step forward loses push). Steering holds there when
 // |N_steer| >= |N_wave| (Figure 18 plots N_wave and -N_steer).
+#include <limits>
 #include <vector>
 
 #include "solver/craft_builder.hpp"
@@ -35,7 +36,9 @@ struct QuasiSteadyRequest {
   double lambda_over_L = 1.60;  ///< > 0
   std::vector<double> headings_rad;  ///< chi, |chi| < 90 deg
   int points = 36;              ///< xi/lambda = i / points
-  double delta_max_rad = 23.0 * 3.14159265358979323846 / 180;  ///< Table 4
+  /// The nozzle angle of the steering moment; NaN: the craft's autopilot limit (the case's
+  /// autopilot.max_deflection_deg, Table 4: 23°).
+  double delta_max_rad = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct QuasiSteadyPoint {
@@ -66,6 +69,7 @@ struct QuasiSteadyHeading {
 struct QuasiSteadyResult {
   double Fr = 0, calm_speed_mps = 0, jet_setting = 0, celerity_mps = 0;
   double wave_length_m = 0, wave_height_m = 0;
+  double delta_max_rad = 0;  ///< the nozzle angle of the steering moment
   std::vector<QuasiSteadyHeading> headings;
 };
 

@@ -35,6 +35,12 @@ std::string_view to_string(RunStatus s) {
   return "unknown";
 }
 
+std::optional<RunStatus> parse_run_status(std::string_view text) {
+  for (RunStatus s : {RunStatus::completed, RunStatus::capsized, RunStatus::diverged, RunStatus::failed})
+    if (text == to_string(s)) return s;
+  return std::nullopt;
+}
+
 const std::array<ChannelInfo, kChannels>& channel_info() {
   static const std::array<ChannelInfo, kChannels> info{{
       {"t", "s", "time"},

@@ -9,6 +9,7 @@
 // A capsize (|roll| > 90 deg) or a numerical divergence (NaN, Inf, runaway) ends the run
 // with that status and its time: an outcome, never a crash.
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -43,6 +44,8 @@ struct RunSettings {
 
 enum class RunStatus { completed, capsized, diverged, failed };
 std::string_view to_string(RunStatus s);
+/// The status named by to_string's text; nullopt for any other text.
+std::optional<RunStatus> parse_run_status(std::string_view text);
 
 /// Trace channels, SI units (radians, m/s, N). Names and units are the HDF5/CSV keys.
 enum class Channel : int {

@@ -69,13 +69,6 @@ RunSettings settings_of(const RunOptions& o) {
   return s;
 }
 
-/// The spec, with `--forces` (SweepOptions::forces) folded into its run settings, so that
-/// the spec key and the job ids are those of a spec with "run": {"forces": true}.
-SweepSpec spec_of(const SweepOptions& opt) {
-  SweepSpec spec = load_spec(opt.spec_file);
-  if (opt.forces) spec.run.forces = true;
-  return spec;
-}
 
 /// The craft of one variant and the calm-water states of its Froude numbers.
 struct VariantModels {
@@ -219,6 +212,12 @@ std::string counts_text(const std::map<std::string, std::size_t>& counts) {
 }
 
 }  // namespace
+
+SweepSpec spec_of(const SweepOptions& opt) {
+  SweepSpec spec = opt.spec_text.empty() ? load_spec(opt.spec_file) : spec_from_text(opt.spec_text, opt.spec_file);
+  if (opt.forces) spec.run.forces = true;
+  return spec;
+}
 
 fs::path bem_cache_of(const SweepOptions& opt) {
   return !opt.bem_cache.empty() ? opt.bem_cache : default_cache_dir();

@@ -22,6 +22,9 @@ namespace broach::sweep {
 
 struct SweepOptions {
   std::filesystem::path spec_file;
+  /// The spec itself, when it is not read from `spec_file` (which then only names it in
+  /// messages and anchors its relative paths): a command that sweeps points of its own.
+  std::string spec_text;
   std::filesystem::path output;  ///< empty: the spec's "output"
   int threads = 0;               ///< 0: every core
   bool resume = false;
@@ -82,6 +85,11 @@ struct SweepReport {
 
 /// Throws InputError (bad spec or options, exit 2), LockError, StoreError.
 SweepReport run_sweep(const SweepOptions& options);
+
+/// The spec of `options` (spec_text, else spec_file), with `forces` folded into its run
+/// settings, so that the spec key and the job ids are those of a spec with "run":
+/// {"forces": true}. InputError as load_spec.
+SweepSpec spec_of(const SweepOptions& options);
 
 struct DryRunReport {
   std::size_t jobs_total = 0, jobs_in_scope = 0, finished = 0, to_run = 0;

@@ -234,7 +234,10 @@ SweepSpec load_spec(const fs::path& file, const std::string& solver_version) {
   if (!in) throw InputError(file.string(), "cannot open the sweep spec");
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string text = ss.str();
+  return spec_from_text(ss.str(), file, solver_version);
+}
+
+SweepSpec spec_from_text(const std::string& text, const fs::path& file, const std::string& solver_version) {
   const json j = parse_json_text(text, file.string());
   InputIssues issues;
   SweepSpec s = parse_spec(j, file.parent_path().empty() ? fs::path(".") : file.parent_path(),

@@ -112,6 +112,10 @@ Refinement parse_refinement(JsonReader& refine);
 /// Reads, checks and resolves a spec; InputError with every issue.
 SweepSpec load_spec(const std::filesystem::path& file,
                     const std::string& solver_version = BROACH_SOLVER_VERSION);
+/// A spec given as text, read as load_spec reads `file` (messages name it, relative paths
+/// are against its folder); `file` need not exist.
+SweepSpec spec_from_text(const std::string& text, const std::filesystem::path& file,
+                         const std::string& solver_version = BROACH_SOLVER_VERSION);
 /// Parses a document; relative paths against `base_dir`. Records issues, never throws.
 SweepSpec parse_spec(const nlohmann::json& j, const std::filesystem::path& base_dir,
                      InputIssues& issues, const std::string& solver_version = BROACH_SOLVER_VERSION);

@@ -39,6 +39,11 @@ add_test(NAME MeanForces.Script
          COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/scripts -p mean_forces_test.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(MeanForces.Script PROPERTIES TIMEOUT 60)
+# The threshold figures of scripts/plot_quasi_steady.py: one per plane of the data.
+add_test(NAME PlotQuasiSteady.Script
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/scripts -p plot_quasi_steady_test.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(PlotQuasiSteady.Script PROPERTIES TIMEOUT 120)
 # The fault suite (tests/faults/fault_suite.py): the bad-input corpus of bad_inputs.json,
 # sweeps and classify killed at random moments, and a full disk during the runs and the
 # compaction (a real tmpfs where root allows it, skipped otherwise).

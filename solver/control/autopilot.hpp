@@ -17,11 +17,14 @@
 
 namespace broach {
 
+/// Table 4's nozzle limit, deg: the default of the case's autopilot.max_deflection_deg.
+inline constexpr double kTable4MaxDeflectionDeg = 23.0;
+
 struct AutopilotConfig {
   bool enabled = true;
   double b_s = 9.49;                                      ///< damping gain, s (deg per deg/s)
   double c = 3.00;                                        ///< proportional gain, deg/deg
-  double max_deflection_rad = 23.0 * std::numbers::pi / 180;
+  double max_deflection_rad = kTable4MaxDeflectionDeg * std::numbers::pi / 180;
   double max_rate_rad_s = 10.0 * std::numbers::pi / 180;
 };
 

@@ -22,6 +22,7 @@
 
 #include "solver/case.hpp"
 #include "solver/craft_geometry.hpp"
+#include "solver/control/autopilot.hpp"
 #include "solver/forces/force_model.hpp"
 #include "solver/json_reader.hpp"
 
@@ -73,7 +74,7 @@ class Waterjet final : public ForceModel {
   double jet_setting_for_thrust(double thrust_N, double u_mps) const;
   /// |N| (N m) at |delta| = delta_max, speed u, setting n, no drift or rates.
   double max_steering_moment(double u_mps, double jet_setting,
-                             double delta_max_rad = 23.0 * 3.14159265358979323846 / 180) const;
+                             double delta_max_rad = kTable4MaxDeflectionDeg * std::numbers::pi / 180) const;
 
   const WaterjetConfig& config() const { return cfg_; }
   /// Body-frame positions of each jet's nozzle and inlet (count() entries).

@@ -225,4 +225,26 @@ std::vector<GZPoint> gz_curve(const Mesh& mesh_h, double mass_kg, const Vector3d
   return out;
 }
 
+double gz_area_m_rad(const std::vector<GZPoint>& gz, double to_rad) {
+  double a = 0;
+  for (std::size_t i = 1; i < gz.size(); ++i)
+    if (gz[i].heel_rad <= to_rad + 1e-12) a += 0.5 * (gz[i].GZ_m + gz[i - 1].GZ_m) * (gz[i].heel_rad - gz[i - 1].heel_rad);
+  return a;
+}
+
+GZPoint gz_maximum(const std::vector<GZPoint>& gz) {
+  GZPoint best = gz.front();
+  for (const GZPoint& p : gz)
+    if (p.GZ_m > best.GZ_m) best = p;
+  return best;
+}
+
+double tonnes_per_cm(double rho_kg_m3, double waterplane_area_m2) {
+  return rho_kg_m3 * waterplane_area_m2 / 1000.0 / 100.0;
+}
+
+double moment_to_change_trim_1cm_t_m(double rho_kg_m3, double volume_m3, double GM_L_m, double Lpp_m) {
+  return rho_kg_m3 * volume_m3 / 1000.0 * GM_L_m / (100.0 * Lpp_m);
+}
+
 }  // namespace broach

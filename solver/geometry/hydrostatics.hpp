@@ -80,4 +80,16 @@ struct GZPoint {
 std::vector<GZPoint> gz_curve(const Mesh& mesh_h, double mass_kg, const Eigen::Vector3d& G_h,
                               double rho_kg_m3, const std::vector<double>& heels_rad);
 
+/// Area under a GZ curve from its first point to the heel `to_rad` (trapezoidal over the
+/// curve's points up to that heel; the curve's heels ascending), m rad.
+double gz_area_m_rad(const std::vector<GZPoint>& gz, double to_rad);
+/// The point of largest GZ (the first one, if several are equal); the curve must not be empty.
+GZPoint gz_maximum(const std::vector<GZPoint>& gz);
+
+// The naval architect's quantities of a floating state, in the units of their name.
+/// Tonnes per centimetre of parallel sinkage: ρ A_wp × 0.01 m, in t.
+double tonnes_per_cm(double rho_kg_m3, double waterplane_area_m2);
+/// Moment to change trim by 1 cm: Δ GM_L / (100 Lpp), in t m per cm (Δ in t).
+double moment_to_change_trim_1cm_t_m(double rho_kg_m3, double volume_m3, double GM_L_m, double Lpp_m);
+
 }  // namespace broach

@@ -78,7 +78,7 @@ struct BemOptions {
   /// results just above an irregular frequency (docs/bem.md).
   bool irregular_frequency_lid = false;
   /// Lid panel size, m (0: the waterline's mean edge length). Either way the lid is
-  /// coarsened to at most half as many panels as the body (waterplane_lid): a ship's
+  /// coarsened to at most half as many panels as the body (waterplane_lid.hpp): a ship's
   /// waterline at the hull's resolution would give a lid larger than the hull.
   double lid_panel_size = 0.0;
   /// Split into symmetric and antisymmetric half systems when the mesh is y-symmetric.
@@ -179,16 +179,6 @@ class BemBody {
   Eigen::MatrixXd normals_;  ///< N_body x 6 generalised normals
   Eigen::VectorXd area_;     ///< N_body
 };
-
-/// The lid of the interior waterplane for the irregular-frequency removal: for each
-/// waterline loop (open edges of `body` in |z| ≤ z_tol), rings of the loop scaled about its
-/// centroid, spaced h: `panel_size` (m), or the loop's mean edge length if 0, enlarged
-/// until the loop's lid has at most `max_panels` panels (0: no limit). The loop is
-/// resampled at spacing h (the vertex nearest each station, symmetric about y = 0 when the
-/// loop is); at the mean edge length every vertex is kept. Throws std::invalid_argument if
-/// a loop is not star-shaped about its centroid.
-std::vector<SourcePanel> waterplane_lid(const std::vector<SourcePanel>& body, double z_tol,
-                                        double panel_size = 0.0, std::size_t max_panels = 0);
 
 /// Solves at each ω on `threads` threads (one frequency per task, results in input order,
 /// identical for any thread count).

@@ -90,10 +90,18 @@ TEST(RunCli, ShortRunWritesTheTraceCsvWithTheClassifyColumns) {
 // -o writes the run as a one-run results store; an existing result is never overwritten.
 TEST(RunCli, OutputStoreIsWrittenOnceAndNeverOverwritten) {
   const fs::path h5 = scratch("run.h5");
+  // A file of the user's beside the store, with the name a temporary spec could take.
+  { std::ofstream(h5.string() + ".spec.json") << "mine\n"; }
   const auto first = run_broach(kGood + " --duration-s 1 -o " + h5.string());
   ASSERT_EQ(first.exit_code, 0) << first.err;
   ASSERT_TRUE(fs::exists(h5));
-  EXPECT_FALSE(fs::exists(h5.string() + ".spec.json"));
+  {
+    std::ifstream in(h5.string() + ".spec.json");
+    std::string mine;
+    std::getline(in, mine);
+    EXPECT_EQ(mine, "mine") << "the one-run sweep wrote over a file beside the store";
+  }
+  fs::remove(h5.string() + ".spec.json");
   const auto size = fs::file_size(h5);
   const auto second = run_broach(kGood + " --duration-s 1 -o " + h5.string());
   EXPECT_EQ(second.exit_code, 2);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "gap/gap_report.hpp"
 #include "gap_fixture.hpp"
 
 namespace broach::gap {

@@ -64,6 +64,39 @@ TEST(HydrostaticsBox, GZFollowsTheWallSidedFormulaUntilDeckEdgeImmersion) {
   }
 }
 
+// The area under the wall-sided GZ curve in closed form: ∫₀^φ sin φ (GM + BM tan²φ / 2) dφ
+// = GM (1 − cos φ) + BM (sec φ + cos φ − 2) / 2, against the trapezoidal area of the
+// curve computed on the box at 1° steps (error of the rule ~ h² GZ''/12 over the range:
+// below 1e-5 m rad here). The maximum of a rising curve is its last point.
+TEST(HydrostaticsBox, AreaUnderGZMatchesTheIntegralOfTheWallSidedFormula) {
+  const double L = 10, B = 4, D = 3, T = 1.3, KG = 1.2, rho = 1025;
+  const Mesh box = primitives::box(L, B, D, 0, 0, 6, 6, 6);
+  const double GM = T / 2 + B * B / (12 * T) - KG, BM = B * B / (12 * T);
+  const double phi_to = 20 * pi / 180;  // within the wall-sided range (the bilge emerges at 33°)
+  std::vector<double> heels;
+  for (int d = 0; d <= 20; ++d) heels.push_back(d * pi / 180);
+  const auto gz = gz_curve(box, rho * L * B * T, Vector3d(L / 2, 0, KG), rho, heels);
+  const double exact = GM * (1 - std::cos(phi_to)) + 0.5 * BM * (1 / std::cos(phi_to) + std::cos(phi_to) - 2);
+  EXPECT_NEAR(gz_area_m_rad(gz, phi_to), exact, 1e-5);
+  EXPECT_NEAR(gz_area_m_rad(gz, 10 * pi / 180),
+              GM * (1 - std::cos(10 * pi / 180)) + 0.5 * BM * (1 / std::cos(10 * pi / 180) + std::cos(10 * pi / 180) - 2),
+              1e-5);
+  EXPECT_EQ(gz_maximum(gz).heel_rad, heels.back());
+}
+
+// TPC and MCT 1 cm of the box from its evaluated hydrostatics: ρ L B / 10⁵ t/cm and
+// Δ GM_L / (100 L) t m/cm with GM_L = T/2 + L²/(12 T) − KG (a naval-architecture textbook's
+// definitions, e.g. Rawson and Tupper, Basic Ship Theory).
+TEST(HydrostaticsBox, TonnesPerCentimetreAndMomentToChangeTrimOfABox) {
+  const double L = 10, B = 4, D = 3, T = 1.3, KG = 1.6, rho = 1025;
+  const Mesh box = primitives::box(L, B, D, 0, 0, 7, 5, 4);
+  const Equilibrium eq = float_at_rest(box, rho * L * B * T, Vector3d(L / 2, 0, KG), rho);
+  EXPECT_NEAR(tonnes_per_cm(rho, eq.hs.waterplane_area_m2), rho * L * B / 1e5, 1e-9);
+  const double GM_L = T / 2 + L * L / (12 * T) - KG;
+  EXPECT_NEAR(moment_to_change_trim_1cm_t_m(rho, eq.hs.volume_m3, eq.GM_L_m, L),
+              rho * L * B * T / 1000 * GM_L / (100 * L), 1e-6);
+}
+
 // A box heeled so that the water plane cuts the bottom and one side: the wet part is a
 // triangular prism (wedge) with legs w (bottom) and h (side): V = L w h / 2, centroid at
 // (L/2, -B/2 + w/3, h/3), waterplane area L sqrt(w^2 + h^2). Exact.
