@@ -39,6 +39,12 @@ add_test(NAME MeanForces.Script
          COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/scripts -p mean_forces_test.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(MeanForces.Script PROPERTIES TIMEOUT 60)
+# cmake --install into a scratch prefix; the installed broach runs a sweep and draws its maps.
+add_test(NAME Install.BroachRunsFromThePrefixAndFindsItsScripts
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${PROJECT_BINARY_DIR}/test-scratch/install
+                 -DCASE=${PROJECT_SOURCE_DIR}/cases/knrm-concept2/case.json -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
+set_tests_properties(Install.BroachRunsFromThePrefixAndFindsItsScripts PROPERTIES TIMEOUT 300
+  ENVIRONMENT "BROACH_CACHE_DIR=${BROACH_TEST_CACHE_DIR}")
 # The threshold figures of scripts/plot_quasi_steady.py: one per plane of the data.
 add_test(NAME PlotQuasiSteady.Script
          COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/scripts -p plot_quasi_steady_test.py
