@@ -26,12 +26,18 @@ broach_module_tests(app broach_solver broach_sweep)
 if(TARGET app_tests)
   add_dependencies(app_tests broach)
 endif()
+# Labels for the discovered tests (ctest -L slow / -LE slow), after their include files;
+# the names are checked against the sources here.
+set(BROACH_CHECK_TEST_NAMES ON)
+include(${CMAKE_CURRENT_SOURCE_DIR}/labels.cmake)
+unset(BROACH_CHECK_TEST_NAMES)
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/labels.cmake)
 # The paper-findings check (scripts/paper_findings.py) on synthetic stores whose verdicts
 # are known.
 add_test(NAME PaperFindings.Script
          COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/scripts -p paper_findings_test.py
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(PaperFindings.Script PROPERTIES TIMEOUT 300
+set_tests_properties(PaperFindings.Script PROPERTIES TIMEOUT 300 LABELS slow
   ENVIRONMENT "BROACH_CACHE_DIR=${BROACH_TEST_CACHE_DIR}")
 # The mean force of each model along the wave direction (scripts/mean_forces.py) on traces
 # whose earth-frame means are known.
@@ -63,7 +69,7 @@ foreach(part bad kill disk)
   else()
     set(fault_timeout 600)
   endif()
-  set_tests_properties(FaultSuite.${part} PROPERTIES TIMEOUT ${fault_timeout}
+  set_tests_properties(FaultSuite.${part} PROPERTIES TIMEOUT ${fault_timeout} LABELS "slow;faults"
     ENVIRONMENT "BROACH_CACHE_DIR=${BROACH_TEST_CACHE_DIR}")
 endforeach()
 # Fuzz targets (tests/fuzz): each parser fed arbitrary bytes. Every build runs each on its
