@@ -64,8 +64,7 @@ void add_calm_command(CLI::App& app) {
     // The spiral test holds the nozzle at 0: the same craft with its autopilot disabled.
     std::optional<BuiltCraft> free_rudder;
     if (o->stability) {
-      Case c_free = c;
-      c_free.pending["autopilot"]["enabled"] = false;
+      const Case c_free = with_force_models(c, [](ForceModelSections& f) { f.autopilot.enabled = false; });
       free_rudder.emplace(build_craft_model(c_free, o->variant, sweep::cached_build_options(0, o->bem_cache)));
     }
     for (double Fr : o->Fr) {

@@ -60,11 +60,7 @@ BENCHMARK(BM_FreeSailingRun100s)->Unit(benchmark::kMillisecond)->Iterations(3);
 // The same run with the constant radiation model ("radiation": {"model": "constant"}:
 // Rankine added mass, damping as fractions of critical), for comparison.
 void BM_FreeSailingRun100sConstantRadiation(benchmark::State& state) {
-  static Setup s([] {
-    Case c = knrm_case();
-    c.pending["radiation"] = nlohmann::json{{"model", "constant"}};
-    return c;
-  }());
+  static Setup s(with_section(knrm_case(), "radiation", {{"model", "constant"}}));
   run_100s(state, s.built.craft, s.cond);
 }
 BENCHMARK(BM_FreeSailingRun100sConstantRadiation)->Unit(benchmark::kMillisecond)->Iterations(3);

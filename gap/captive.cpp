@@ -51,11 +51,8 @@ class Normal {
 namespace {
 // The case as the rig measures it: with memoryless (constant) radiation, whatever the
 // case's radiation model (captive.hpp).
-Case memoryless(Case c) {
-  const auto it = c.pending.find("radiation");
-  const bool constant = it != c.pending.end() && it->second.is_object() && it->second.value("model", "") == "constant";
-  if (!constant) c.pending["radiation"] = {{"model", "constant"}};
-  return c;
+Case memoryless(const Case& c) {
+  return force_models_of(c).radiation.convolution ? with_section(c, "radiation", {{"model", "constant"}}) : c;
 }
 }  // namespace
 
@@ -63,16 +60,13 @@ CaptiveRig::CaptiveRig(const Case& c, const std::string& variant, const BuildOpt
     : built_(std::make_unique<BuiltCraft>(build_craft_model(memoryless(c), variant, build))),
       env_(c.environment) {
   Craft& craft = built_->craft;
-  if (auto it = c.pending.find("corrections"); it != c.pending.end() && it->second.is_object() &&
-                                               it->second.value("speed", "instantaneous") == "reference")
-    speed_basis_ = SpeedBasis::reference;
+  speed_basis_ = force_models_of(c).corrections.speed;
   basis_ = prime_basis(built_->geometry, env_, speed_basis_);
   base_added_mass_ = craft.body.added_mass_b;
   craft.forces.push_back(std::make_unique<Corrections>(CorrectionsConfig{{}, "", speed_basis_}, basis_));
   extra_index_ = craft.forces.size() - 1;
   resistance_index_ = model_index(craft, "resistance");
-  if (auto it = c.pending.find("resistance"); it != c.pending.end()) resistance_section_ = it->second;
-  else resistance_section_ = nlohmann::json::object();
+  resistance_config_ = force_models_of(c).resistance;
   // The built craft's k: the case's, plus any form-factor change of its corrections file.
   base_resistance_k_ =
       dynamic_cast<const CalmWaterResistance&>(*craft.forces[resistance_index_]).config().form_factor_k;
@@ -90,9 +84,7 @@ void CaptiveRig::set_extra_terms(const std::vector<CorrectionTerm>& terms) {
 
 void CaptiveRig::set_form_factor_delta(double dk) {
   dk_ = dk;
-  InputIssues issues;
-  JsonReader r(resistance_section_, "/resistance", issues);
-  ResistanceConfig cfg = parse_resistance_config(r);
+  ResistanceConfig cfg = resistance_config_;
   cfg.form_factor_k = base_resistance_k_ + dk;
   const auto& built = dynamic_cast<const CalmWaterResistance&>(*built_->craft.forces[resistance_index_]);
   built_->craft.forces[resistance_index_] =

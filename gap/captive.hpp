@@ -94,7 +94,7 @@ class CaptiveRig {
   std::size_t extra_index_ = 0, resistance_index_ = 0;
   std::vector<CorrectionTerm> extra_;
   double dk_ = 0, base_resistance_k_ = 0;
-  nlohmann::json resistance_section_;
+  ResistanceConfig resistance_config_;  ///< the case's section, before any form-factor change
   Environment env_;
   double z_rest_ = 0, trim_rest_ = 0;
 };

@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "solver/craft_builder.hpp"
+#include "solver/force_sections.hpp"
 #include "solver/json_reader.hpp"
 
 namespace broach {
@@ -173,12 +173,6 @@ const Variant& Case::variant(const std::string& n, const std::string& where) con
   throw InputError(where, "unknown variant \"" + n + "\": this case has " + list);
 }
 
-const std::vector<std::string>& future_sections() {
-  // Each moves out of this list when its parser lands (one sub-struct of Case each).
-  static const std::vector<std::string> s{"resistance",  "waterjet",    "autopilot", "radiation",
-                                          "manoeuvring", "corrections"};
-  return s;
-}
 
 Case parse_case(const nlohmann::json& j, InputIssues& issues) {
   Case c;
@@ -209,9 +203,10 @@ Case parse_case(const nlohmann::json& j, InputIssues& issues) {
     c.variants.push_back({"bare", false, false});
   }
   c.default_variant = r.string_or("default_variant", c.variants.empty() ? "bare" : c.variants.front().name);
-  for (const auto& s : future_sections())
-    if (r.has(s)) c.pending[s] = r.raw(s);
+  for (const char* s : {"autopilot", "radiation", "resistance", "waterjet", "manoeuvring", "corrections"})
+    if (r.has(s)) r.raw(s);  // read below, by parse_force_model_sections
   r.reject_unknown();
+  c.force_models = std::make_shared<const ForceModelSections>(parse_force_model_sections(j, issues));
 
   // Cross checks, only on values that parsed (a NaN already has its issue).
   const std::size_t before = issues.size();
@@ -245,8 +240,6 @@ Case load_case(const std::filesystem::path& file) {
   const nlohmann::json j = parse_json_text(text, file.string());
   InputIssues issues;
   Case c = parse_case(j, issues);
-  // The force-model sections too, so that a typo there is refused now, not at every run.
-  if (issues.empty()) check_force_model_sections(c, issues);
   issues.throw_if_any();  // every issue at once, each named by its JSON path
   c.source = file;
   return c;

@@ -11,12 +11,13 @@
 //   "mesh"         panels_along, panels_girth, panels_deck, panels_tube_arc
 //   "appendages"   "skegs" {...}, "tube" {...} (solver/geometry/appendages.hpp)
 //   "variants"     {"name": ["appendage", ...], ...}; "default_variant": a name
-// Sections that later issues will parse (listed in future_sections()) are accepted and
-// kept verbatim in Case::pending until their parser exists; any other unknown key is an
-// error, as is every unknown key inside the sections parsed here.
+//   the force-model sections ("autopilot", "radiation", "resistance", "waterjet",
+//   "manoeuvring", "corrections": solver/force_sections.hpp), parsed here too
+// Any other key is an error, as is every unknown key inside a section.
 #include <Eigen/Core>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -28,6 +29,8 @@
 #include "solver/input_error.hpp"
 
 namespace broach {
+
+struct ForceModelSections;
 
 struct Environment {
   double rho_kg_m3 = 1025;  ///< water density, (0, inf)
@@ -71,7 +74,9 @@ struct Case {
   TubeParameters tube;
   std::vector<Variant> variants;  ///< in file order
   std::string default_variant;
-  std::map<std::string, nlohmann::json> pending;  ///< future sections, not yet parsed
+  /// The force-model sections as parsed (solver/force_sections.hpp); shared by copies of the
+  /// case. To change one (a test rig, a free rudder), copy it and set a new pointer.
+  std::shared_ptr<const ForceModelSections> force_models;
 
   /// The named variant; InputError naming `where` (a CLI option or JSON path) if absent.
   const Variant& variant(const std::string& name, const std::string& where = "--variant") const;
@@ -82,9 +87,6 @@ struct Case {
 /// the characters A-Z a-z 0-9 _ . + -, the first a letter or digit; "all" is taken
 /// (hull --variant all).
 std::string variant_name_problem(const std::string& name);
-
-/// Top-level sections that later issues will parse (waves, resistance, waterjet, ...).
-const std::vector<std::string>& future_sections();
 
 /// Reads and checks a case; InputError with every issue (JSON paths; malformed JSON with
 /// its line and column).

@@ -1,4 +1,5 @@
 #include "solver/craft_builder.hpp"
+#include "solver/force_sections.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -27,50 +28,6 @@
 namespace broach {
 namespace {
 constexpr double deg = std::numbers::pi / 180;
-
-const nlohmann::json& section(const Case& c, const std::string& name) {
-  static const nlohmann::json empty = nlohmann::json::object();
-  auto it = c.pending.find(name);
-  return it == c.pending.end() ? empty : it->second;
-}
-
-AutopilotConfig parse_autopilot(const nlohmann::json& j, InputIssues& issues) {
-  AutopilotConfig a;
-  JsonReader r(j, "/autopilot", issues);
-  a.enabled = r.boolean_or("enabled", a.enabled);
-  a.b_s = r.number_or("b_deg_per_deg_s", a.b_s, {0, 1e3});
-  a.c = r.number_or("c_deg_per_deg", a.c, {0, 1e3});
-  a.max_deflection_rad = deg * r.number_or("max_deflection_deg", a.max_deflection_rad / deg,
-                                           {.min = 0, .max = 90, .min_exclusive = true});
-  a.max_rate_rad_s = deg * r.number_or("max_rate_deg_s", a.max_rate_rad_s / deg,
-                                       {.min = 0, .min_exclusive = true});
-  r.reject_unknown();
-  return a;
-}
-
-struct RadiationSettings {
-  bool convolution = true;  ///< "model": "convolution" (default) or "constant"
-  AddedMassLimit limit = AddedMassLimit::mixed;
-  RadiationDampingConfig damping;
-  CumminsRadiationConfig cummins;
-};
-
-RadiationSettings parse_radiation(const nlohmann::json& j, InputIssues& issues) {
-  RadiationSettings s;
-  JsonReader r(j, "/radiation", issues);
-  s.convolution = r.choice_or("model", "convolution", {"convolution", "constant"}) == "convolution";
-  if (s.convolution) {
-    s.cummins = parse_cummins_radiation_config(r);  // also rejects unknown keys
-    return s;
-  }
-  const std::string lim =
-      r.choice_or("added_mass", "mixed", {"zero_frequency", "infinite_frequency", "mixed"});
-  s.limit = lim == "zero_frequency"       ? AddedMassLimit::zero_frequency
-            : lim == "infinite_frequency" ? AddedMassLimit::infinite_frequency
-                                          : AddedMassLimit::mixed;
-  s.damping = parse_radiation_damping_config(r);  // also rejects unknown keys
-  return s;
-}
 
 // Body-frame 6x6 added mass at G from the mean wetted surface at rest. "mixed": the
 // horizontal-plane modes and roll (surge, sway, roll, yaw: low encounter frequency in
@@ -177,54 +134,13 @@ radiation::HydroDatabase rest_database(const Case& c, const CraftModel& m, const
   return source(radiation::hull_key(wet.wetted_w, wet.G_w, o), omegas, headings, compute);
 }
 
-// Every force-model section of the case, parsed; problems go to `issues` with their JSON
-// paths.
-struct ForceModelSections {
-  AutopilotConfig autopilot;
-  RadiationSettings radiation;
-  ResistanceConfig resistance;
-  WaterjetConfig waterjet;
-  ManoeuvringConfig manoeuvring;
-  CrossflowDragConfig crossflow;
-  SkegLiftConfig skeg_lift;
-  RollDampingConfig roll;
-  CorrectionsConfig corrections;
-};
-
-ForceModelSections parse_force_model_sections(const Case& c, InputIssues& issues) {
-  ForceModelSections f;
-  f.autopilot = parse_autopilot(section(c, "autopilot"), issues);
-  f.radiation = parse_radiation(section(c, "radiation"), issues);
-  JsonReader resistance_reader(section(c, "resistance"), "/resistance", issues);
-  f.resistance = parse_resistance_config(resistance_reader);
-  JsonReader waterjet_reader(section(c, "waterjet"), "/waterjet", issues);
-  f.waterjet = parse_waterjet_config(waterjet_reader);
-  // "manoeuvring": {"hull": ..., "crossflow_drag": ..., "skeg_lift": ..., "roll_damping": ...}
-  JsonReader man(section(c, "manoeuvring"), "/manoeuvring", issues);
-  static const nlohmann::json empty_object = nlohmann::json::object();
-  auto sub = [&](const std::string& key) {  // JsonReader keeps a pointer: no temporaries
-    return JsonReader(man.has(key) ? man.raw(key) : empty_object, man.path_of(key), issues);
-  };
-  JsonReader hull_r = sub("hull"), cross_r = sub("crossflow_drag"), skeg_r = sub("skeg_lift"),
-             roll_r = sub("roll_damping");
-  f.manoeuvring = parse_manoeuvring_config(hull_r);
-  f.crossflow = parse_crossflow_drag_config(cross_r);
-  f.skeg_lift = parse_skeg_lift_config(skeg_r);
-  f.roll = parse_roll_damping_config(roll_r);
-  man.reject_unknown();
-  JsonReader corr_r(section(c, "corrections"), "/corrections", issues);
-  f.corrections = parse_corrections_config(corr_r);
-  return f;
-}
 }  // namespace
 
-void check_force_model_sections(const Case& c, InputIssues& issues) { parse_force_model_sections(c, issues); }
 
 BuiltCraft build_craft_model(const Case& c, const std::string& variant_name, const BuildOptions& opt) {
   const Variant& v = c.variant(variant_name);
   InputIssues issues;
-  ForceModelSections sections = parse_force_model_sections(c, issues);
-  issues.throw_if_any();
+  ForceModelSections sections = force_models_of(c);
   const AutopilotConfig& autopilot = sections.autopilot;
   const RadiationSettings& radiation = sections.radiation;
   ResistanceConfig& resistance = sections.resistance;

@@ -10,13 +10,11 @@
 #include "solver/case.hpp"
 #include "solver/craft.hpp"
 #include "solver/craft_geometry.hpp"
+#include "solver/force_sections.hpp"
 #include "solver/forces/slender_body_hull.hpp"
 #include "solver/radiation/hydro_database.hpp"
 
 namespace broach {
-
-/// Which free-surface limit the constant added mass takes (radiation.added_mass).
-enum class AddedMassLimit { zero_frequency, infinite_frequency, mixed };
 
 /// Where the convolution radiation model (radiation.model "convolution") gets its
 /// hydrodynamic database: given the hull key of the mean wetted surface at rest
@@ -60,11 +58,5 @@ struct BuiltCraft {
 };
 
 BuiltCraft build_craft_model(const Case& c, const std::string& variant, const BuildOptions& opt = {});
-
-/// Parses every force-model section of `c` (autopilot, radiation, resistance, waterjet,
-/// manoeuvring, corrections) as build_craft_model does, adding each problem to `issues`
-/// with its JSON path: load_case calls it, so a typo there is refused when the case is
-/// read, before any run.
-void check_force_model_sections(const Case& c, InputIssues& issues);
 
 }  // namespace broach

@@ -1,7 +1,6 @@
 // Fuzz target: a case file (JSON text -> parse_case and every force-model section), as
 // load_case reads it.
 #include "solver/case.hpp"
-#include "solver/craft_builder.hpp"
 #include "solver/json_reader.hpp"
 #include "tests/fuzz/fuzz_target.hpp"
 
@@ -9,8 +8,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   broach::fuzz::expect_only_input_errors([&] {
     const nlohmann::json j = broach::parse_json_text(broach::fuzz::text(data, size), "case.json");
     broach::InputIssues issues;
-    broach::Case c = broach::parse_case(j, issues);
-    if (issues.empty()) broach::check_force_model_sections(c, issues);
+    broach::parse_case(j, issues);
     issues.throw_if_any();
   });
   return 0;

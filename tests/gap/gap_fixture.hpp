@@ -18,8 +18,9 @@ inline CaptiveRig& knrm_rig() {
   static std::unique_ptr<CaptiveRig> rig = [] {
     // The rig's tests compare what it measures with a hull model's analytic derivatives:
     // the Clarke regressions (HullDerivatives), whatever the case's default hull model.
-    Case c = load_case(BROACH_SOURCE_DIR "/cases/knrm-concept2/case.json");
-    c.pending["manoeuvring"]["hull"] = {{"source", "clarke1983"}};
+    // The hull model's section at its defaults: source clarke1983.
+    const Case c = with_force_models(load_case(BROACH_SOURCE_DIR "/cases/knrm-concept2/case.json"),
+                                     [](ForceModelSections& f) { f.manoeuvring = ManoeuvringConfig{}; });
     return std::make_unique<CaptiveRig>(c, "bare", sweep::cached_build_options(kPanelsAlong, sweep::default_cache_dir()));
   }();
   return *rig;

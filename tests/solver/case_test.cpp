@@ -1,6 +1,7 @@
 // Reading a case: the KNRM case parses; bad input gives every issue at once, each named
 // by its JSON path (or line and column for malformed JSON).
 #include "solver/case.hpp"
+#include "solver/force_sections.hpp"
 
 #include <gtest/gtest.h>
 
@@ -127,7 +128,7 @@ TEST(CaseParse, UnknownKeysRejectedFutureSectionsKept) {
   auto j = knrm();
   j["hull"]["beam_wl_m"] = 5.0;             // not a hull parameter
   j["wavez"] = nlohmann::json::object();     // typo of a section
-  j["waterjet"] = {{"count", 2}};            // a section the solver parses later
+  j["waterjet"] = {{"count", 2}};            // a force-model section (force_sections.hpp)
   const auto v = issues_of(j);
   EXPECT_TRUE(names(v, "/hull/beam_wl_m")) << dump(v);
   EXPECT_TRUE(names(v, "/wavez")) << dump(v);
@@ -137,8 +138,8 @@ TEST(CaseParse, UnknownKeysRejectedFutureSectionsKept) {
   InputIssues issues;
   const Case c = parse_case(j, issues);
   EXPECT_TRUE(issues.empty());
-  ASSERT_EQ(c.pending.count("waterjet"), 1u);
-  EXPECT_EQ(c.pending.at("waterjet")["count"], 2);
+  ASSERT_NE(c.force_models, nullptr);
+  EXPECT_EQ(c.force_models->waterjet.count, 2);
 }
 
 // Geometric cross-checks: skegs outside the planar bottom, sheer below chine.

@@ -21,11 +21,7 @@ using Eigen::Vector3d;
 constexpr double pi = std::numbers::pi;
 
 // The KNRM case with "radiation" replaced.
-Case with_radiation(const nlohmann::json& radiation) {
-  Case c = testing::knrm_case();
-  c.pending["radiation"] = radiation;
-  return c;
-}
+Case with_radiation(const nlohmann::json& radiation) { return with_section(testing::knrm_case(), "radiation", radiation); }
 
 // 30 panels along (a 460-panel wetted surface) and 24 frequencies keep the database at a
 // few seconds; the decay checks compare against that same database.
@@ -112,8 +108,7 @@ TEST(RadiationModelChoice, ConvolutionIsTheDefaultAndConstantAnOption) {
     for (const auto& f : b.craft.forces) n.emplace_back(f->name());
     return n;
   };
-  Case without = testing::knrm_case();
-  without.pending.erase("radiation");
+  const Case without = with_section(testing::knrm_case(), "radiation", nlohmann::json::object());
   const BuiltCraft d = build_craft_model(without, "bare", testing::cached(20));
   const BuiltCraft e = build_craft_model(with_radiation({{"model", "convolution"}}), "bare", testing::cached(20));
   EXPECT_EQ(d.craft.body.added_mass_b, e.craft.body.added_mass_b);

@@ -24,8 +24,8 @@ const Manoeuvring* clarke_model(const Craft& craft) {
 // the twin jets add a yaw damping (the inflow u - r y differs port and starboard, and so
 // does their thrust): Y'_r to 1e-6, N'_r within 0.5%, and C' is Clarke's criterion of them.
 TEST(DirectionalStability, WholeCraftSlopesAreTheHullModelsDerivatives) {
-  Case c = knrm_case();
-  c.pending["manoeuvring"]["hull"] = {{"source", "clarke1983"}};
+  // The hull model's section at its defaults: source clarke1983.
+  const Case c = with_force_models(knrm_case(), [](ForceModelSections& f) { f.manoeuvring = ManoeuvringConfig{}; });
   const BuiltCraft b = build_craft_model(c, "bare", testing::cached(30));
   const Manoeuvring* m = clarke_model(b.craft);
   ASSERT_NE(m, nullptr);
@@ -64,8 +64,11 @@ TEST(DirectionalStability, WholeCraftSlopesAreTheSlenderBodyDerivatives) {
 // model.
 TEST(DirectionalStability, SkegsMoveTheLateralCentreAftAndRaiseTheCriterion) {
   for (const char* source : {"clarke1983", "slender_body"}) {
-    Case c = knrm_case();
-    c.pending["manoeuvring"]["hull"] = {{"source", source}};
+    const Case c = with_force_models(knrm_case(), [&](ForceModelSections& f) {
+      f.manoeuvring = ManoeuvringConfig{};
+      f.manoeuvring.source = source == std::string("clarke1983") ? HullLateralSource::clarke1983
+                                                                 : HullLateralSource::slender_body;
+    });
     const BuiltCraft bare = build_craft_model(c, "bare", testing::cached(30));
     const BuiltCraft skegs = build_craft_model(c, "skegs", testing::cached(30));
     const auto ds = [](const BuiltCraft& b) {
@@ -89,9 +92,10 @@ namespace {
 TEST(SpiralTest, UnstableCraftSettlesIntoATurnAndAStabilisedOneReturnsStraight) {
   constexpr double deg = 3.14159265358979323846 / 180;
   for (bool stabilised : {false, true}) {
-    Case c = testing::knrm_case();
-    c.pending["autopilot"]["enabled"] = false;
-    if (stabilised) c.pending["corrections"]["terms"] = {{{"name", "N_v"}, {"value", 0.05}}};
+    const Case c = with_force_models(testing::knrm_case(), [&](ForceModelSections& f) {
+      f.autopilot.enabled = false;
+      if (stabilised) f.corrections.terms = {CorrectionTerm{CorrectionDof::N, Regressor::v, 0.05}};
+    });
     const BuiltCraft b = build_craft_model(c, "bare", testing::cached(30));
     const CalmWaterState calm = testing::calm_state(b, 0.4);
     const DirectionalStability d = directional_stability(b.craft, calm, b.geometry.B_wl_m);

@@ -25,9 +25,7 @@ inline BuildOptions cached(int panels_along = 0) {
 /// The KNRM case with the constant radiation model (the Rankine added mass and damping as
 /// fractions of critical), for the checks of that model.
 inline Case knrm_case_constant_radiation() {
-  Case c = knrm_case();
-  c.pending["radiation"] = {{"model", "constant"}};
-  return c;
+  return with_section(knrm_case(), "radiation", {{"model", "constant"}});
 }
 
 /// Built at `panels_along` (0: the case's 60) and cached per resolution, shared by every
