@@ -11,15 +11,8 @@ namespace broach::postproc {
 const char* name(LabelKind kind) { return kind == LabelKind::surf ? "surf" : "broach"; }
 
 const char* name(LineAxis axis) {
-  switch (axis) {
-    case LineAxis::Fr:
-      return "Fr";
-    case LineAxis::H_over_lambda:
-      return "H_over_lambda";
-    case LineAxis::lambda_over_L:
-      return "lambda_over_L";
-  }
-  return "?";
+  static constexpr const char* names[] = {"Fr", "H_over_lambda", "lambda_over_L"};  // in enum order
+  return names[static_cast<int>(axis)];
 }
 
 double coordinate(const Cell& c, LineAxis axis) {
