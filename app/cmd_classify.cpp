@@ -87,8 +87,8 @@ void classify_store_file(const std::string& file, const classify::ClassifyParams
   for (const auto& c : s.cells) {
     labelled += c.labelled ? 1 : 0;
     std::cout << std::left << std::setw(12) << c.variant << std::right << std::setw(8)
-              << postproc::num(c.heading_deg) << std::setw(8) << postproc::num(c.Fr) << std::setw(7)
-              << postproc::num(c.H_over_lambda) << std::setw(7) << postproc::num(c.lambda_over_L)
+              << exact_text(c.heading_deg) << std::setw(8) << exact_text(c.Fr) << std::setw(7)
+              << exact_text(c.H_over_lambda) << std::setw(7) << exact_text(c.lambda_over_L)
               << "  " << std::left << std::setw(10) << c.status << std::setw(14)
               << (c.labelled ? c.surf : "-") << std::setw(9) << (c.labelled ? c.broach : "-")
               << std::right << std::setw(9) << fixed(c.max_heading_dev_deg, 1) << std::setw(9)

@@ -4,13 +4,10 @@
 #include <sstream>
 #include <string>
 
+#include "solver/core/text.hpp"
+
 namespace broach::classify {
 namespace {
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // Adds an issue unless v lies in the range from lo to hi, each end open or closed as told.
 void in_range(std::vector<TraceIssue>& issues, const char* name, double v, double lo, bool lo_open,
@@ -18,12 +15,12 @@ void in_range(std::vector<TraceIssue>& issues, const char* name, double v, doubl
   const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
   if (ok) return;
   std::string message = "is ";
-  message += num(v);
+  message += short_text(v);
   message += ", expected a value in ";
   message += lo_open ? '(' : '[';
-  message += num(lo);
+  message += short_text(lo);
   message += ", ";
-  message += std::isinf(hi) ? std::string("∞") : num(hi);
+  message += std::isinf(hi) ? std::string("∞") : short_text(hi);
   message += hi_open ? ')' : ']';
   message += unit;
   issues.push_back({name, std::move(message)});

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "solver/core/text.hpp"
+
 namespace broach::postproc {
 
 const char* name(LabelKind kind) { return kind == LabelKind::surf ? "surf" : "broach"; }
@@ -40,11 +42,6 @@ namespace {
 bool captured(const std::string& s) { return s == "surf-riding" || s == "wave-blocking"; }
 bool uncaptured_slow(const std::string& s) { return s == "none" || s == "marginal"; }
 
-std::string number_text(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
 
 /// Linear interpolation along the line of metric m (m_lo at x_lo, m_hi at x_hi) to
 /// `threshold`, if the two values bracket it; else nullopt.
@@ -74,20 +71,20 @@ Boundary between(LabelKind kind, const LinePoint& a, const LinePoint& b, double 
       rule = "U0 = c";
     } else if ((x == "none" && y == "marginal") || (x == "marginal" && y == "none")) {
       at = crossing(a.x, a.peak_speed_over_celerity, b.x, b.peak_speed_over_celerity, t.marginal_surf_fraction);
-      rule = "peak_speed_over_celerity = " + number_text(t.marginal_surf_fraction);
+      rule = "peak_speed_over_celerity = " + short_text(t.marginal_surf_fraction);
     } else if (x == "overtaking" || y == "overtaking") {
       const double thr = 1.0 + t.capture_mean_tol;
       at = crossing(a.x, speed_ratio(a), b.x, speed_ratio(b), thr);
-      rule = "mean_speed_over_celerity = " + number_text(thr);
+      rule = "mean_speed_over_celerity = " + short_text(thr);
     } else if ((uncaptured_slow(x) && captured(y)) || (captured(x) && uncaptured_slow(y))) {
       const double thr = 1.0 - t.capture_mean_tol;
       at = crossing(a.x, speed_ratio(a), b.x, speed_ratio(b), thr);
-      rule = "mean_speed_over_celerity = " + number_text(thr);
+      rule = "mean_speed_over_celerity = " + short_text(thr);
     }
   } else {
     if (out.from == "none" || out.to == "none") {
       at = crossing(a.x, a.max_heading_dev_deg, b.x, b.max_heading_dev_deg, t.broach_heading_dev_deg);
-      rule = "max_heading_dev_deg = " + number_text(t.broach_heading_dev_deg);
+      rule = "max_heading_dev_deg = " + short_text(t.broach_heading_dev_deg);
     }
   }
   if (at) {

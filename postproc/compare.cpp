@@ -17,8 +17,8 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string point_key(const Cell& c) {
-  return num(c.Fr) + "|" + num(c.H_over_lambda) + "|" + num(c.lambda_over_L) + "|" +
-         num(c.heading_deg);
+  return exact_text(c.Fr) + "|" + exact_text(c.H_over_lambda) + "|" + exact_text(c.lambda_over_L) + "|" +
+         exact_text(c.heading_deg);
 }
 
 std::vector<std::string> variants_of(const SweepOutcomes& s) {
@@ -30,7 +30,7 @@ std::vector<std::string> variants_of(const SweepOutcomes& s) {
 
 std::string join(const std::set<double>& v) {
   std::string s;
-  for (double x : v) s += (s.empty() ? "" : ", ") + num(x);
+  for (double x : v) s += (s.empty() ? "" : ", ") + exact_text(x);
   return "[" + s + "]";
 }
 std::string join(const std::vector<std::string>& v) {
@@ -130,7 +130,7 @@ CompareResult compare_sweeps(const SweepOutcomes& a, const SweepOutcomes& b,
     const auto la = grid_lines(a.cells, t), lb = grid_lines(b.cells, t);
     std::map<std::string, const GridLine*> lines_b;
     const auto line_key = [](const GridLine& g) {
-      return num(g.heading_deg) + "|" + num(g.H_over_lambda) + "|" + num(g.lambda_over_L);
+      return exact_text(g.heading_deg) + "|" + exact_text(g.H_over_lambda) + "|" + exact_text(g.lambda_over_L);
     };
     for (const auto& g : lb)
       if (g.variant == vb) lines_b[line_key(g)] = &g;
@@ -240,10 +240,10 @@ CompareResult write_compare(const SweepOutcomes& a, const SweepOutcomes& b, cons
     return std::vector<std::string>{
         x.variant,
         y.variant,
-        num(x.heading_deg),
-        num(x.Fr),
-        num(x.H_over_lambda),
-        num(x.lambda_over_L),
+        exact_text(x.heading_deg),
+        exact_text(x.Fr),
+        exact_text(x.H_over_lambda),
+        exact_text(x.lambda_over_L),
         regime(x, LabelKind::surf),
         regime(y, LabelKind::surf),
         regime(x, LabelKind::broach),
@@ -273,8 +273,8 @@ CompareResult write_compare(const SweepOutcomes& a, const SweepOutcomes& b, cons
   {
     std::vector<std::vector<std::string>> rows;
     for (const auto& s : r.shifts)
-      rows.push_back({s.variant_a, s.variant_b, num(s.heading_deg), num(s.H_over_lambda),
-                      num(s.lambda_over_L), name(s.kind), s.from, s.to, field(s.Fr_a),
+      rows.push_back({s.variant_a, s.variant_b, exact_text(s.heading_deg), exact_text(s.H_over_lambda),
+                      exact_text(s.lambda_over_L), name(s.kind), s.from, s.to, field(s.Fr_a),
                       field(s.Fr_b), field(s.shift()), s.rule_a, s.rule_b,
                       std::isnan(s.Fr_a)   ? "only in B"
                       : std::isnan(s.Fr_b) ? "only in A"
@@ -305,7 +305,7 @@ CompareResult write_compare(const SweepOutcomes& a, const SweepOutcomes& b, cons
         variant_b = b.cells[it->second->b].variant;
         auto row = pair_row(*it->second);
         row.insert(row.begin() + 6,
-                   num(p.axis == PlaneAxis::lambda_over_L ? ca.lambda_over_L : ca.H_over_lambda));
+                   exact_text(p.axis == PlaneAxis::lambda_over_L ? ca.lambda_over_L : ca.H_over_lambda));
         row.push_back(it->second->surf_changed ? "1" : "0");
         row.push_back(it->second->broach_changed ? "1" : "0");
         rows.push_back(std::move(row));
@@ -324,19 +324,19 @@ CompareResult write_compare(const SweepOutcomes& a, const SweepOutcomes& b, cons
     const auto lines_rows = [&, cx = cx, cFr = cFr](std::optional<LabelKind> kind) {
       std::vector<std::vector<std::string>> rows;
       for (std::size_t i = 0; i < cx.size(); ++i)
-        rows.push_back({"U0 = c", "celerity", num(cx[i]), num(cFr[i])});
+        rows.push_back({"U0 = c", "celerity", exact_text(cx[i]), exact_text(cFr[i])});
       if (!kind) return rows;
       for (const auto& [plane, lines, who] :
            {std::tuple{&p, &lines_a, "A"}, std::tuple{&pb, &lines_b, "B"}})
         for (const Polyline& l : plane_boundaries(*plane, *kind, *lines))
           for (std::size_t i = 0; i < l.x.size(); ++i)
             rows.push_back({std::string(who) + ": " + l.name, std::string("boundary_") + who,
-                            num(l.x[i]), num(l.Fr[i])});
+                            exact_text(l.x[i]), exact_text(l.Fr[i])});
       return rows;
     };
     const std::vector<std::string> lines_header = {"line", "kind", "x", "Fr"};
     const std::string where = "A " + p.variant + " → B " + variant_b + ", heading " +
-                              num(p.heading_deg) + "°, " + p.fixed_text();
+                              exact_text(p.heading_deg) + "°, " + p.fixed_text();
     const auto figure = [&](const std::string& fname, const std::string& kind,
                             const std::string& title) {
       nlohmann::json f = plane_figure(p, fname, kind, title, plane_csv);
@@ -398,8 +398,8 @@ void print_compare(std::ostream& os, const SweepOutcomes& a, const SweepOutcomes
   for (const auto& p : r.pairs) {
     if (!p.changed()) continue;
     const Cell &x = a.cells[p.a], &y = b.cells[p.b];
-    os << "  heading " << num(x.heading_deg) << "  Fr " << num(x.Fr) << "  H/λ "
-       << num(x.H_over_lambda) << "  λ/L " << num(x.lambda_over_L) << ":";
+    os << "  heading " << exact_text(x.heading_deg) << "  Fr " << exact_text(x.Fr) << "  H/λ "
+       << exact_text(x.H_over_lambda) << "  λ/L " << exact_text(x.lambda_over_L) << ":";
     if (p.surf_changed)
       os << "  surf " << regime(x, LabelKind::surf) << " → " << regime(y, LabelKind::surf);
     if (p.broach_changed)
@@ -408,8 +408,8 @@ void print_compare(std::ostream& os, const SweepOutcomes& a, const SweepOutcomes
   }
   os << "Boundary shifts (Fr of B − Fr of A):\n";
   for (const auto& s : r.shifts) {
-    os << "  " << s.variant_a << "→" << s.variant_b << "  heading " << num(s.heading_deg)
-       << "  H/λ " << num(s.H_over_lambda) << "  λ/L " << num(s.lambda_over_L) << "  "
+    os << "  " << s.variant_a << "→" << s.variant_b << "  heading " << exact_text(s.heading_deg)
+       << "  H/λ " << exact_text(s.H_over_lambda) << "  λ/L " << exact_text(s.lambda_over_L) << "  "
        << name(s.kind) << " " << s.from << " → " << s.to << ": ";
     if (std::isnan(s.Fr_a))
       os << "only in B (Fr " << std::fixed << std::setprecision(4) << s.Fr_b << ")";

@@ -21,14 +21,8 @@ const char* name(PlaneAxis axis) {
   return axis == PlaneAxis::lambda_over_L ? "lambda_over_L" : "H_over_lambda";
 }
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
-std::string field(double v) { return std::isfinite(v) ? num(v) : ""; }
+std::string field(double v) { return std::isfinite(v) ? exact_text(v) : ""; }
 
 namespace {
 
@@ -54,7 +48,7 @@ double fixed_value(const Cell& c, PlaneAxis a) {
   return a == PlaneAxis::lambda_over_L ? c.H_over_lambda : c.lambda_over_L;
 }
 
-std::string deg_text(double d) { return num(d) + "°"; }
+std::string deg_text(double d) { return exact_text(d) + "°"; }
 
 std::string kind_title(LabelKind k) { return k == LabelKind::surf ? "Surf-riding" : "Broaching"; }
 
@@ -121,10 +115,10 @@ const std::vector<std::string> kCellHeader = {"variant",
 
 std::vector<std::string> cell_row(const Cell& c) {
   return {c.variant,
-          num(c.heading_deg),
-          num(c.Fr),
-          num(c.H_over_lambda),
-          num(c.lambda_over_L),
+          exact_text(c.heading_deg),
+          exact_text(c.Fr),
+          exact_text(c.H_over_lambda),
+          exact_text(c.lambda_over_L),
           c.status,
           c.surf,
           c.broach,
@@ -146,14 +140,14 @@ bool same(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, s
 }  // namespace
 
 std::string Plane::tag() const {
-  const std::string h = "heading" + num(heading_deg);
+  const std::string h = "heading" + exact_text(heading_deg);
   return safe(variant) + "_" + safe(h) + "_" +
-         (axis == PlaneAxis::lambda_over_L ? "lambda_at_H" + safe(num(fixed))
-                                           : "H_at_lambda" + safe(num(fixed)));
+         (axis == PlaneAxis::lambda_over_L ? "lambda_at_H" + safe(exact_text(fixed))
+                                           : "H_at_lambda" + safe(exact_text(fixed)));
 }
 
 std::string Plane::fixed_text() const {
-  return (axis == PlaneAxis::lambda_over_L ? "H/λ = " : "λ/L = ") + num(fixed);
+  return (axis == PlaneAxis::lambda_over_L ? "H/λ = " : "λ/L = ") + exact_text(fixed);
 }
 
 std::string regime(const Cell& c, LabelKind kind) {
@@ -492,20 +486,20 @@ void write_boundaries(const fs::path& file, const std::vector<GridLine>& lines, 
     header.push_back(h);
   std::vector<std::vector<std::string>> rows;
   for (const GridLine& g : lines) {
-    std::vector<std::string> key = {g.variant, num(g.heading_deg)};
+    std::vector<std::string> key = {g.variant, exact_text(g.heading_deg)};
     for (double v : {g.Fr, g.H_over_lambda, g.lambda_over_L})
-      if (!std::isnan(v)) key.push_back(num(v));
+      if (!std::isnan(v)) key.push_back(exact_text(v));
     const auto add = [&](std::vector<std::string> tail) {
       std::vector<std::string> r = key;
       r.insert(r.end(), tail.begin(), tail.end());
       rows.push_back(std::move(r));
     };
     if (g.points.empty()) continue;
-    const std::string lo = num(g.points.front().x);
+    const std::string lo = exact_text(g.points.front().x);
     add({"surf", "", g.first_surf, lo, "", lo, "lowest labelled grid point (begins at or below)"});
     add({"broach", "", g.first_broach, lo, "", lo, "lowest labelled grid point (begins at or below)"});
     for (const Boundary& b : g.boundaries)
-      add({name(b.kind), b.from, b.to, num(b.at), num(b.below), num(b.above), b.rule});
+      add({name(b.kind), b.from, b.to, exact_text(b.at), exact_text(b.below), exact_text(b.above), b.rule});
   }
   write_csv(file, header, rows);
 }
@@ -543,9 +537,9 @@ MapsResult write_maps(const SweepOutcomes& sweep, const fs::path& dir,
                   [](const ReferenceCurve& c) { return c.line_kind == "threshold"; })) {
     std::vector<std::vector<std::string>> rows;
     for (const ThresholdDistance& d : res.threshold_distances)
-      rows.push_back({d.variant, num(d.heading_deg), num(d.H_over_lambda), num(d.lambda_over_L),
-                      d.curve, num(d.Fr_simulated), num(d.Fr_threshold), num(d.distance()),
-                      num(d.grid_step_Fr)});
+      rows.push_back({d.variant, exact_text(d.heading_deg), exact_text(d.H_over_lambda), exact_text(d.lambda_over_L),
+                      d.curve, exact_text(d.Fr_simulated), exact_text(d.Fr_threshold), exact_text(d.distance()),
+                      exact_text(d.grid_step_Fr)});
     write_csv(dir / "threshold_distances.csv",
               {"variant", "heading_deg", "H_over_lambda", "lambda_over_L", "curve",
                "Fr_simulated", "Fr_threshold", "distance_Fr", "grid_step_Fr"},
@@ -561,7 +555,7 @@ MapsResult write_maps(const SweepOutcomes& sweep, const fs::path& dir,
       std::vector<std::vector<std::string>> rows;
       for (std::size_t i : p.cells) {
         auto r = cell_row(sweep.cells[i]);
-        r.insert(r.begin() + 5, num(axis_value(sweep.cells[i], p.axis)));
+        r.insert(r.begin() + 5, exact_text(axis_value(sweep.cells[i], p.axis)));
         rows.push_back(std::move(r));
       }
       auto header = kCellHeader;
@@ -573,19 +567,19 @@ MapsResult write_maps(const SweepOutcomes& sweep, const fs::path& dir,
     const auto lines_rows = [&, cx = cx, cFr = cFr](std::optional<LabelKind> kind) {
       std::vector<std::vector<std::string>> rows;
       for (std::size_t i = 0; i < cx.size(); ++i)
-        rows.push_back({"U0 = c", "celerity", num(cx[i]), num(cFr[i])});
+        rows.push_back({"U0 = c", "celerity", exact_text(cx[i]), exact_text(cFr[i])});
       if (!kind) return rows;
       for (const Polyline& l : plane_boundaries(p, *kind, res.lines))
         for (std::size_t i = 0; i < l.x.size(); ++i)
-          rows.push_back({l.name, "boundary", num(l.x[i]), num(l.Fr[i])});
+          rows.push_back({l.name, "boundary", exact_text(l.x[i]), exact_text(l.Fr[i])});
       for (const auto& [x, Fr] : refined_points_across(p, *kind, res.lines_across))
         rows.push_back({"found along " + std::string(p.axis == PlaneAxis::lambda_over_L ? "λ/L" : "H/λ"),
-                        "boundary_point", num(x), num(Fr)});
+                        "boundary_point", exact_text(x), exact_text(Fr)});
       for (const ReferenceCurve& r : reference) {
         if (!curve_on_plane(r, p)) continue;
         if (r.map != "any" && r.map != name(*kind)) continue;
         for (std::size_t i = 0; i < r.x.size(); ++i)
-          rows.push_back({r.name, r.line_kind, num(r.x[i]), num(r.Fr[i])});
+          rows.push_back({r.name, r.line_kind, exact_text(r.x[i]), exact_text(r.Fr[i])});
       }
       return rows;
     };
@@ -682,10 +676,10 @@ void print_boundaries(std::ostream& os, const std::vector<GridLine>& lines) {
         for (const auto& b : g.boundaries) any |= b.kind == LabelKind::broach;
         if (!any && g.first_broach == "none") continue;
       }
-      os << "  " << g.variant << "  heading " << num(g.heading_deg) << "  H/λ "
-         << num(g.H_over_lambda) << "  λ/L " << num(g.lambda_over_L) << "  " << name(k) << ": "
+      os << "  " << g.variant << "  heading " << exact_text(g.heading_deg) << "  H/λ "
+         << exact_text(g.H_over_lambda) << "  λ/L " << exact_text(g.lambda_over_L) << "  " << name(k) << ": "
          << (k == LabelKind::surf ? g.first_surf : g.first_broach) << " from Fr "
-         << num(g.points.front().x);
+         << exact_text(g.points.front().x);
       for (const auto& b : g.boundaries) {
         if (b.kind != k) continue;
         os << " | " << b.to << " from Fr " << std::fixed << std::setprecision(4) << b.at

@@ -12,6 +12,7 @@
 
 #include "postproc/boundaries.hpp"
 #include "postproc/outcomes.hpp"
+#include "solver/core/text.hpp"
 
 namespace broach::postproc {
 
@@ -122,8 +123,6 @@ void print_boundaries(std::ostream& os, const std::vector<GridLine>& lines);
 
 // ---- shared with compare ----------------------------------------------------------------
 
-/// "0.06" (shortest round trip, for names and CSV).
-std::string num(double v);
 /// Writes a CSV (header + rows), creating the file's folder if needed.
 void write_csv(const std::filesystem::path& file, const std::vector<std::string>& header,
                const std::vector<std::vector<std::string>>& rows);

@@ -1,6 +1,5 @@
 #include "solver/hash.hpp"
 
-#include <charconv>
 #include <cstdio>
 
 namespace broach {
@@ -19,10 +18,5 @@ std::string hex64(std::uint64_t v) {
   return buf;
 }
 
-std::string exact_text(double v) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 }  // namespace broach

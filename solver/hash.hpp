@@ -7,13 +7,12 @@
 #include <string>
 #include <string_view>
 
+#include "solver/core/text.hpp"  // exact_text, which keys are built from
+
 namespace broach {
 
 std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t h = 0xcbf29ce484222325ULL);
 /// 16 lower-case hex digits.
 std::string hex64(std::uint64_t v);
-/// The shortest decimal text that reads back as exactly `v` (std::to_chars), so that the
-/// same double always gives the same text, on any platform.
-std::string exact_text(double v);
 
 }  // namespace broach

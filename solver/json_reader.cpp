@@ -5,6 +5,8 @@
 #include <map>
 #include <sstream>
 
+#include "solver/core/text.hpp"
+
 namespace broach {
 
 std::string json_pointer_token(const std::string& key) {
@@ -141,16 +143,11 @@ class PathTrackingSax : public nlohmann::detail::json_sax_dom_parser<nlohmann::j
   std::size_t search_from_ = 0;
 };
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 }  // namespace
 
 std::string describe(const Range& r) {
-  std::string lo = std::isfinite(r.min) ? (r.min_exclusive ? "> " : ">= ") + fmt(r.min) : "";
-  std::string hi = std::isfinite(r.max) ? (r.max_exclusive ? "< " : "<= ") + fmt(r.max) : "";
+  std::string lo = std::isfinite(r.min) ? (r.min_exclusive ? "> " : ">= ") + short_text(r.min) : "";
+  std::string hi = std::isfinite(r.max) ? (r.max_exclusive ? "< " : "<= ") + short_text(r.max) : "";
   if (!lo.empty() && !hi.empty()) return lo + " and " + hi;
   return lo + hi;
 }
@@ -183,7 +180,7 @@ const nlohmann::json& JsonReader::raw(const std::string& key) {
 
 bool JsonReader::check_range(const std::string& key, double v, const Range& r) {
   if (!in_range(v, r)) {
-    issues_->add(path_of(key), "value " + fmt(v) + " out of range: must be " + describe(r));
+    issues_->add(path_of(key), "value " + short_text(v) + " out of range: must be " + describe(r));
     return false;
   }
   return true;
@@ -301,7 +298,7 @@ std::vector<double> JsonReader::numbers(const std::string& key, Range range) {
     const bool below = range.min_exclusive ? !(d > range.min) : !(d >= range.min);
     const bool above = range.max_exclusive ? !(d < range.max) : !(d <= range.max);
     if (below || above)
-      issues_->add(p, "value " + fmt(d) + " out of range: must be " + describe(range));
+      issues_->add(p, "value " + short_text(d) + " out of range: must be " + describe(range));
     out.push_back(d);
   }
   return out;

@@ -5,13 +5,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include "solver/core/text.hpp"
+
 namespace broach {
 namespace {
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 }  // namespace
 
 const ParameterRule& parameter_rule(const std::string& key) {
@@ -46,7 +43,7 @@ void validate(const RunRequest& r, const WhereFn& where, InputIssues& issues) {
   const auto check = [&](const char* key, double v) {
     const ParameterRule& rule = parameter_rule(key);
     if (!in_range(v, rule.range))
-      issues.add(where(key), std::string(rule.what) + " " + rule_text(rule) + ", got " + num(v));
+      issues.add(where(key), std::string(rule.what) + " " + rule_text(rule) + ", got " + short_text(v));
   };
   check("Fr", r.Fr);
   check("H_over_lambda", r.H_over_lambda);

@@ -4,16 +4,13 @@
 #include <cmath>
 #include <sstream>
 
+#include "solver/core/text.hpp"
+
 namespace broach {
 namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // Appends the y-mirror of `m` (triangles reversed so it stays outward).
 Mesh mirrored(const Mesh& m) {
@@ -98,9 +95,9 @@ void validate(const SkegParameters& s, const HullForm& form, const std::string& 
   need(s.mass_each_kg >= 0, "mass_each_kg", "must be >= 0");
   need(s.trailing_edge_x_m >= 0, "trailing_edge_x_m", "must be >= 0 (forward of the transom)");
   need(s.trailing_edge_x_m + s.root_chord_m <= x_end + 1e-9, "root_chord_m",
-       "the root must end within the planar bottom, x_h <= " + fmt(x_end) +
+       "the root must end within the planar bottom, x_h <= " + short_text(x_end) +
            " m (straight keel, constant deadrise): got leading edge at " +
-           fmt(s.trailing_edge_x_m + s.root_chord_m) + " m");
+           short_text(s.trailing_edge_x_m + s.root_chord_m) + " m");
   if (!issues.empty()) return;
   for (int i = 0; i <= 20; ++i) {
     const double x = s.trailing_edge_x_m + s.root_chord_m * i / 20.0;
@@ -108,7 +105,7 @@ void validate(const SkegParameters& s, const HullForm& form, const std::string& 
         s.lateral_offset_m + 0.5 * s.thickness_m >= form.chine_y(x)) {
       issues.add(path + "/lateral_offset_m",
                  "the skeg root must lie on the bottom, between the keel and the chine (half-breadth " +
-                     fmt(form.chine_y(x)) + " m at x_h = " + fmt(x) + " m)");
+                     short_text(form.chine_y(x)) + " m at x_h = " + short_text(x) + " m)");
       return;
     }
   }
@@ -118,14 +115,14 @@ void validate(const TubeParameters& t, const HullForm& form, const std::string& 
               InputIssues& issues) {
   const auto& p = form.parameters();
   if (!(t.diameter_m > p.gunwale_band_m))
-    issues.add(path + "/diameter_m", "must exceed /hull/gunwale_band_m (" + fmt(p.gunwale_band_m) +
+    issues.add(path + "/diameter_m", "must exceed /hull/gunwale_band_m (" + short_text(p.gunwale_band_m) +
                                          " m), the chord of the tube's contact face");
   // Named by the case's own keys (aft_end_from_AP_m, fwd_end_from_AP_m).
   if (!(t.aft_end_x_m >= 0)) issues.add(path + "/aft_end_from_AP_m", "must be >= 0");
   if (!(t.fwd_end_x_m > t.aft_end_x_m && t.fwd_end_x_m < 0.95 * p.Lpp_m))
-    issues.add(path + "/fwd_end_from_AP_m", "must lie in (aft_end_from_AP_m, 0.95 Lpp) = (" + fmt(t.aft_end_x_m) +
-                                                ", " + fmt(0.95 * p.Lpp_m) + ") m: the tube ends before the stem, got " +
-                                                fmt(t.fwd_end_x_m) + " m");
+    issues.add(path + "/fwd_end_from_AP_m", "must lie in (aft_end_from_AP_m, 0.95 Lpp) = (" + short_text(t.aft_end_x_m) +
+                                                ", " + short_text(0.95 * p.Lpp_m) + ") m: the tube ends before the stem, got " +
+                                                short_text(t.fwd_end_x_m) + " m");
   if (!(t.mass_per_length_kg_m >= 0)) issues.add(path + "/mass_per_length_kg_m", "must be >= 0");
 }
 

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "solver/core/text.hpp"
+
 namespace broach {
 namespace {
 
@@ -17,11 +19,6 @@ double planform(double xi, double r, double xi_m, double p) {
   return 1.0 - std::pow(s, p);
 }
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 }  // namespace
 
@@ -74,7 +71,7 @@ void validate(const HullParameters& p, const std::string& path, InputIssues& iss
   };
   const double deg = std::numbers::pi / 180.0;
   need(p.Lpp_m > 0, "Lpp_m", "must be > 0");
-  need(p.Loa_m >= p.Lpp_m, "Loa_m", "must be >= Lpp_m (" + fmt(p.Lpp_m) + ")");
+  need(p.Loa_m >= p.Lpp_m, "Loa_m", "must be >= Lpp_m (" + short_text(p.Lpp_m) + ")");
   need(p.stern_overhang_m >= 0 && p.stern_overhang_m <= p.Loa_m - p.Lpp_m, "stern_overhang_m",
        "must lie in [0, Loa_m - Lpp_m]");
   need(p.keel_deepest_x_rel > 0 && p.keel_deepest_x_rel < 1, "keel/deepest_x_over_Lpp",
@@ -110,14 +107,14 @@ void validate(const HullParameters& p, const std::string& path, InputIssues& iss
     const double x = p.Lpp_m * i / 200.0;
     const double side = std::hypot(f.sheer_y(x) - f.chine_y(x), f.sheer_z(x) - f.chine_z(x));
     if (f.sheer_z(x) - f.chine_z(x) < p.gunwale_band_m + 0.1) {
-      issues.add(path, "at x_h = " + fmt(x) + " m the chine (z " + fmt(f.chine_z(x)) +
+      issues.add(path, "at x_h = " + short_text(x) + " m the chine (z " + short_text(f.chine_z(x)) +
                            " m) comes within gunwale_band_m + 0.1 m of the sheer (z " +
-                           fmt(f.sheer_z(x)) + " m): lower the deadrise or raise the sheer");
+                           short_text(f.sheer_z(x)) + " m): lower the deadrise or raise the sheer");
       return;
     }
     if (f.sheer_y(x) < f.chine_y(x) - 1e-9 || side < p.gunwale_band_m + 0.1) {
-      issues.add(path, "at x_h = " + fmt(x) + " m the deck half-breadth " + fmt(f.sheer_y(x)) +
-                           " m is below the chine half-breadth " + fmt(f.chine_y(x)) + " m");
+      issues.add(path, "at x_h = " + short_text(x) + " m the deck half-breadth " + short_text(f.sheer_y(x)) +
+                           " m is below the chine half-breadth " + short_text(f.chine_y(x)) + " m");
       return;
     }
   }

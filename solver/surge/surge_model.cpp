@@ -9,16 +9,12 @@
 #include <sstream>
 
 #include "solver/json_reader.hpp"
+#include "solver/core/text.hpp"
 
 namespace broach::surge {
 namespace {
 constexpr double kPi = std::numbers::pi;
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // Positive root of a n^2 + b n + c = 0 (a > 0); NaN when there is none.
 double positive_root(double a, double b, double c) {
@@ -64,17 +60,17 @@ double SurgeModel::broach_xi_over_lambda(double xi_model) const {
 
 void check(const SurgeModel& m, const std::string& w, InputIssues& is) {
   auto bad = [&](const std::string& key, const std::string& msg) { is.add(w + "/" + key, msg); };
-  if (!(m.mass_kg > 0)) bad("mass_kg", "mass must be > 0, got " + num(m.mass_kg));
-  if (!(m.added_mass_kg >= 0)) bad("added_mass_kg", "added mass must be >= 0, got " + num(m.added_mass_kg));
-  if (!(m.length_m > 0)) bad("length_m", "length must be > 0, got " + num(m.length_m));
-  if (!(m.wavelength_m > 0)) bad("wavelength_m", "wavelength must be > 0, got " + num(m.wavelength_m));
-  if (!(m.g_m_s2 > 0)) bad("g", "g must be > 0, got " + num(m.g_m_s2));
+  if (!(m.mass_kg > 0)) bad("mass_kg", "mass must be > 0, got " + short_text(m.mass_kg));
+  if (!(m.added_mass_kg >= 0)) bad("added_mass_kg", "added mass must be >= 0, got " + short_text(m.added_mass_kg));
+  if (!(m.length_m > 0)) bad("length_m", "length must be > 0, got " + short_text(m.length_m));
+  if (!(m.wavelength_m > 0)) bad("wavelength_m", "wavelength must be > 0, got " + short_text(m.wavelength_m));
+  if (!(m.g_m_s2 > 0)) bad("g", "g must be > 0, got " + short_text(m.g_m_s2));
   if (!(m.wave_force_amplitude_N > 0))
     bad("wave_force_amplitude_N", "the wave force amplitude must be > 0 (with f <= 0 there are no "
-                                  "surf-riding equilibria), got " + num(m.wave_force_amplitude_N));
+                                  "surf-riding equilibria), got " + short_text(m.wave_force_amplitude_N));
   if (!(m.tau0 > 0))
     bad("thrust_coeffs", "tau0 (thrust per n^2) must be > 0: the thrust must grow with the setting, got " +
-                             num(m.tau0));
+                             short_text(m.tau0));
   if (m.resistance_coeffs.empty()) bad("resistance_coeffs", "at least one coefficient expected");
   for (double r : m.resistance_coeffs)
     if (!std::isfinite(r)) bad("resistance_coeffs", "coefficients must be finite");
@@ -165,7 +161,7 @@ SurgeThresholds surge_thresholds(const SurgeModel& m, const ThresholdOptions& op
   where << "surge model (lambda " << m.wavelength_m << " m, f " << f << " N)";
   if (!std::isfinite(out.n_celerity))
     throw InputError(where.str(), "no positive setting gives thrust = resistance at the wave celerity c = " +
-                                      num(c) + " m/s: no surf-riding equilibria in range");
+                                      short_text(c) + " m/s: no surf-riding equilibria in range");
   // No positive root: the wave alone holds the craft at c with the jet stopped
   // (R(c) - tau2 c^2 <= f), so equilibria exist at every setting; the saddle-node is then
   // reported at n = 0 (Fr 0) and the heteroclinic search starts from n = 0.
@@ -178,7 +174,7 @@ SurgeThresholds surge_thresholds(const SurgeModel& m, const ThresholdOptions& op
     // not available (NaN, JSON null) while the other thresholds still are.
     if (!std::isfinite(U) && std::string(name) != "saddle-node")
       throw InputError(where.str(), std::string("no calm-water speed (T = R) at the ") + name +
-                                        " threshold setting n = " + num(n));
+                                        " threshold setting n = " + short_text(n));
     p.Fr = std::isfinite(U) ? m.froude(U) : std::numeric_limits<double>::quiet_NaN();
     const double r = std::clamp(m.net_force(c, n) / f, -1.0, 1.0);
     p.xi_over_lambda_stable = m.broach_xi_over_lambda(std::asin(r) / m.k());
@@ -210,7 +206,7 @@ SurgeThresholds surge_thresholds(const SurgeModel& m, const ThresholdOptions& op
   }
   if (!(g_lo > 0 && g_hi < 0))
     throw InputError(where.str(), "the saddle's unstable manifold does not change fate between the saddle-node (n = " +
-                                      num(n_low) + ") and the celerity setting (n = " + num(out.n_celerity) +
+                                      short_text(n_low) + ") and the celerity setting (n = " + short_text(out.n_celerity) +
                                       "): no heteroclinic threshold (is dR/du - dT/du > 0?)");
   const Root root = find_root(gap, lo, hi, opt.n_rel_tol * out.n_celerity);
   out.heteroclinic = point(root.x, "heteroclinic");

@@ -114,8 +114,8 @@ TEST(MapsFiles, EveryFigureHasItsCsvAndTheIndexNamesThem) {
   // The lines: U0 = c exactly on the formula, the computed boundaries, the reference curve.
   const std::string lines =
       slurp(dir / "maps" / "surf_map_bare_heading0_lambda_at_H0.06_lines.csv");
-  EXPECT_NE(lines.find("U0 = c,celerity,1," + num(celerity_froude(1.0))), std::string::npos);
-  EXPECT_NE(lines.find("U0 = c,celerity,2," + num(celerity_froude(2.0))), std::string::npos);
+  EXPECT_NE(lines.find("U0 = c,celerity,1," + exact_text(celerity_froude(1.0))), std::string::npos);
+  EXPECT_NE(lines.find("U0 = c,celerity,2," + exact_text(celerity_froude(2.0))), std::string::npos);
   EXPECT_NE(lines.find("none → marginal,boundary,1,"), std::string::npos) << lines;
   EXPECT_NE(lines.find("marginal → surf-riding,boundary,2,"), std::string::npos) << lines;
   EXPECT_NE(lines.find("Maki,reference,1,0.31"), std::string::npos);
