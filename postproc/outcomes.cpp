@@ -74,11 +74,11 @@ Cell cell_of(const sweep::RunRecord& r, std::size_t row) {
   Cell c;
   c.row = row;
   c.job_id = r.job_id;
-  c.variant = r.variant;
-  c.Fr = r.Fr;
-  c.H_over_lambda = r.H_over_lambda;
-  c.lambda_over_L = r.lambda_over_L;
-  c.heading_deg = r.heading_deg;
+  c.variant = r.point.variant;
+  c.Fr = r.point.Fr;
+  c.H_over_lambda = r.point.H_over_lambda;
+  c.lambda_over_L = r.point.lambda_over_L;
+  c.heading_deg = r.point.heading_deg;
   c.status = r.status;
   return c;
 }
@@ -91,7 +91,7 @@ std::function<bool(const sweep::RunRecord&)> on_grid_of(const sweep::StoreHeader
     if (!c.is_discarded()) {
       const sweep::SweepSpec s = sweep::spec_from_canonical(c);
       return [s](const sweep::RunRecord& r) {
-        return sweep::on_grid(s, {r.variant, r.Fr, r.H_over_lambda, r.lambda_over_L, r.heading_deg});
+        return sweep::on_grid(s, r.point);
       };
     }
   } catch (const InputError&) {
@@ -120,7 +120,7 @@ SweepOutcomes classify_store(const fs::path& store, const classify::ClassifyPara
     Cell cell = cell_of(meta, i);
     cell.on_grid = on_grid(meta);
     const classify::ClassifyParams p =
-        run_params(thresholds, out.constants, meta.Fr, meta.lambda_over_L, meta.heading_deg);
+        run_params(thresholds, out.constants, meta.point.Fr, meta.point.lambda_over_L, meta.point.heading_deg);
     cell.celerity_mps = p.celerity_mps;
     cell.calm_speed_mps = p.calm_speed_mps;
     const auto it = runs.find(meta.job_id);

@@ -86,11 +86,11 @@ std::map<std::string, VariantModels> prepare(const SweepSpec& spec, const std::v
   std::vector<std::string> variants;
   std::vector<std::pair<std::string, double>> pairs;
   for (const Job* j : jobs) {
-    if (!models.count(j->variant)) variants.push_back(j->variant);
-    auto& vm = models[j->variant];
-    if (!vm.calm.count(j->Fr)) {
-      vm.calm[j->Fr] = {};
-      pairs.emplace_back(j->variant, j->Fr);
+    if (!models.count(j->point.variant)) variants.push_back(j->point.variant);
+    auto& vm = models[j->point.variant];
+    if (!vm.calm.count(j->point.Fr)) {
+      vm.calm[j->point.Fr] = {};
+      pairs.emplace_back(j->point.variant, j->point.Fr);
     }
   }
   for (auto& [name, vm] : models) vm.calm.clear();
@@ -149,11 +149,7 @@ RunRecord record_of(const Job& j) {
   RunRecord r;
   r.job_index = j.index;
   r.job_id = j.id;
-  r.variant = j.variant;
-  r.Fr = j.Fr;
-  r.H_over_lambda = j.H_over_lambda;
-  r.lambda_over_L = j.lambda_over_L;
-  r.heading_deg = j.heading_deg;
+  r.point = j.point;
   r.channels = kChannels;
   return r;
 }
@@ -163,16 +159,16 @@ RunRecord run_job(const Job& j, const std::map<std::string, VariantModels>& mode
   RunRecord r = record_of(j);
   const auto t0 = std::chrono::steady_clock::now();
   r.status = "failed";
-  const VariantModels& vm = models.at(j.variant);
+  const VariantModels& vm = models.at(j.point.variant);
   if (!vm.built) {
-    r.message = "variant " + j.variant + " could not be built: " + vm.error;
-  } else if (auto e = vm.calm_error.find(j.Fr); e != vm.calm_error.end()) {
+    r.message = "variant " + j.point.variant + " could not be built: " + vm.error;
+  } else if (auto e = vm.calm_error.find(j.point.Fr); e != vm.calm_error.end()) {
     r.message = e->second;
   } else {
     try {
       const Craft& craft = vm.built->craft;
-      const RunConditions c = free_sailing_conditions(craft, vm.calm.at(j.Fr), j.H_over_lambda, j.lambda_over_L,
-                                                      j.heading_deg * kPi / 180.0);
+      const RunConditions c = free_sailing_conditions(craft, vm.calm.at(j.point.Fr), j.point.H_over_lambda, j.point.lambda_over_L,
+                                                      j.point.heading_deg * kPi / 180.0);
       RunResult res = simulate(craft, c, settings);
       r.status = std::string(to_string(res.status));
       r.message = res.message;
@@ -305,8 +301,7 @@ SweepReport run_sweep(const SweepOptions& opt) {
     // order they were stored.
     std::vector<std::pair<std::size_t, RunPoint>> off_grid;  // stored job index, point
     for (const auto& [id, loc] : found) {
-      const RunPoint p{loc.meta.variant, loc.meta.Fr, loc.meta.H_over_lambda, loc.meta.lambda_over_L,
-                       loc.meta.heading_deg};
+      const RunPoint& p = loc.meta.point;
       if (!job_ids.count(id) && inside_grid(spec, p) &&
           job_id(spec, p.variant, p.Fr, p.H_over_lambda, p.lambda_over_L, p.heading_deg) == id)
         off_grid.emplace_back(loc.meta.job_index, p);
@@ -491,7 +486,7 @@ DryRunReport dry_run(const SweepOptions& opt) {
   for (const auto& j : scope)
     if (!done.count(j.id)) {
       todo.push_back(&j);
-      variants.insert(j.variant);
+      variants.insert(j.point.variant);
     }
   d.finished = scope.size() - todo.size();
   d.to_run = todo.size();
@@ -503,32 +498,32 @@ DryRunReport dry_run(const SweepOptions& opt) {
     const Job& probe = *todo[todo.size() / 2];
     const BuildOptions bo = cached_build_options(spec.run.panels_along, bem_cache_of(opt), /*store=*/false);
     const auto t0 = std::chrono::steady_clock::now();
-    const BuiltCraft b = build_craft_model(*spec.the_case, probe.variant, bo);
+    const BuiltCraft b = build_craft_model(*spec.the_case, probe.point.variant, bo);
     d.build_s = seconds_since(t0);
     const auto& g = b.geometry;
     const auto t1 = std::chrono::steady_clock::now();
-    const CalmWaterState calm = calm_water_equilibrium(b.craft, probe.Fr, -g.zG_above_water_m, g.rest.pose.trim_rad);
+    const CalmWaterState calm = calm_water_equilibrium(b.craft, probe.point.Fr, -g.zG_above_water_m, g.rest.pose.trim_rad);
     const double calm_s = seconds_since(t1);
     RunSettings s = settings_of(spec.run);
     s.duration_s = std::min(spec.run.duration_s, 3.0);
     const auto t2 = std::chrono::steady_clock::now();
-    const RunResult r = simulate(b.craft, free_sailing_conditions(b.craft, calm, probe.H_over_lambda,
-                                                                  probe.lambda_over_L, probe.heading_deg * kPi / 180),
+    const RunResult r = simulate(b.craft, free_sailing_conditions(b.craft, calm, probe.point.H_over_lambda,
+                                                                  probe.point.lambda_over_L, probe.point.heading_deg * kPi / 180),
                                  s);
     const double run_s = seconds_since(t2);
     d.s_per_step = r.steps > 0 ? run_s / static_cast<double>(r.steps) : 0;
     std::set<std::pair<std::string, double>> pairs;
     for (const Job* j : todo) {
-      const double dt = spec.run.dt_s > 0 ? spec.run.dt_s : paper_time_step(b.craft, b.craft.froude_to_speed(j->Fr));
+      const double dt = spec.run.dt_s > 0 ? spec.run.dt_s : paper_time_step(b.craft, b.craft.froude_to_speed(j->point.Fr));
       d.steps_total += spec.run.duration_s / dt + spec.run.ramp_steps;
-      pairs.insert({j->variant, j->Fr});
+      pairs.insert({j->point.variant, j->point.Fr});
     }
     const int t = d.threads;
     const double builds = d.build_s * std::ceil(static_cast<double>(variants.size()) / std::min<double>(t, variants.size()));
     const double calms = calm_s * std::ceil(static_cast<double>(pairs.size()) / t);
     d.estimate_s = builds + calms + d.steps_total * d.s_per_step / t;
     d.calibrated = true;
-    d.calibration_note = "variant " + probe.variant + " built in " + duration_text(d.build_s) + "; " +
+    d.calibration_note = "variant " + probe.point.variant + " built in " + duration_text(d.build_s) + "; " +
                          std::to_string(r.steps) + " steps in " + std::to_string(run_s) + " s";
   } catch (const InputError&) {
     throw;

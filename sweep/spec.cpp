@@ -327,11 +327,7 @@ std::string job_id(const SweepSpec& s, const std::string& variant, double Fr, do
 Job job_at(const SweepSpec& s, const RunPoint& p, std::size_t index) {
   Job j;
   j.index = index;
-  j.variant = p.variant;
-  j.Fr = p.Fr;
-  j.H_over_lambda = p.H_over_lambda;
-  j.lambda_over_L = p.lambda_over_L;
-  j.heading_deg = p.heading_deg;
+  j.point = p;
   j.id = job_id(s, p.variant, p.Fr, p.H_over_lambda, p.lambda_over_L, p.heading_deg);
   j.cost = s.run.dt_s > 0 ? s.run.duration_s / s.run.dt_s : s.run.duration_s * p.Fr;
   return j;

@@ -125,11 +125,17 @@ SweepSpec parse_spec(const nlohmann::json& j, const std::filesystem::path& base_
 SweepSpec spec_from_canonical(const nlohmann::json& canonical,
                               const std::string& where = "/spec/canonical");
 
+/// The point of one run: the hull variant and the wave and speed it sails in (a grid point
+/// or a refinement run).
+struct RunPoint {
+  std::string variant;
+  double Fr = 0, H_over_lambda = 0, lambda_over_L = 0, heading_deg = 0;
+};
+
 struct Job {
   std::size_t index = 0;  ///< position in the full expansion
   std::string id;         ///< 16 hex digits, stable (see job_id)
-  std::string variant;
-  double Fr = 0, H_over_lambda = 0, lambda_over_L = 0, heading_deg = 0;
+  RunPoint point;
   /// Relative cost: integration steps ~ duration / dt, and the paper's dt ~ 1 / U ~ 1 / Fr.
   double cost = 0;
 };
@@ -143,12 +149,8 @@ std::string job_id(const SweepSpec& spec, const std::string& variant, double Fr,
 /// Every job, ordered variant, Fr, H/lambda, lambda/L, heading (the last varies fastest).
 std::vector<Job> expand(const SweepSpec& spec);
 
-/// One run point off the grid (a refinement run): a job of the spec at these values.
-struct RunPoint {
-  std::string variant;
-  double Fr = 0, H_over_lambda = 0, lambda_over_L = 0, heading_deg = 0;
-};
-/// The job of `point` at position `index` (its id as job_id gives it, its cost as expand's).
+/// The job of `point` (a grid point or one off the grid) at position `index` (its id as
+/// job_id gives it, its cost as expand's).
 Job job_at(const SweepSpec& spec, const RunPoint& point, std::size_t index);
 
 /// Whether `point` may be a refinement run of the spec: its variant and heading are grid

@@ -26,11 +26,11 @@ namespace {
 void write_run_attrs(hid_t g, const RunRecord& r) {
   attr_int(g, "job_index", static_cast<long long>(r.job_index));
   attr_string(g, "job_id", r.job_id);
-  attr_string(g, "variant", r.variant);
-  attr_double(g, "Fr", r.Fr);
-  attr_double(g, "H_over_lambda", r.H_over_lambda);
-  attr_double(g, "lambda_over_L", r.lambda_over_L);
-  attr_double(g, "heading_deg", r.heading_deg);
+  attr_string(g, "variant", r.point.variant);
+  attr_double(g, "Fr", r.point.Fr);
+  attr_double(g, "H_over_lambda", r.point.H_over_lambda);
+  attr_double(g, "lambda_over_L", r.point.lambda_over_L);
+  attr_double(g, "heading_deg", r.point.heading_deg);
   attr_string(g, "status", r.status);
   attr_string(g, "message", r.message);
   attr_double(g, "end_time_s", r.end_time_s);
@@ -43,11 +43,11 @@ RunRecord read_run_attrs(hid_t g) {
   RunRecord r;
   r.job_index = static_cast<std::size_t>(get_attr_int(g, "job_index"));
   r.job_id = get_attr_string(g, "job_id").value_or("");
-  r.variant = get_attr_string(g, "variant").value_or("");
-  r.Fr = get_attr_double(g, "Fr");
-  r.H_over_lambda = get_attr_double(g, "H_over_lambda");
-  r.lambda_over_L = get_attr_double(g, "lambda_over_L");
-  r.heading_deg = get_attr_double(g, "heading_deg");
+  r.point.variant = get_attr_string(g, "variant").value_or("");
+  r.point.Fr = get_attr_double(g, "Fr");
+  r.point.H_over_lambda = get_attr_double(g, "H_over_lambda");
+  r.point.lambda_over_L = get_attr_double(g, "lambda_over_L");
+  r.point.heading_deg = get_attr_double(g, "heading_deg");
   r.status = get_attr_string(g, "status").value_or("");
   r.message = get_attr_string(g, "message").value_or("");
   r.end_time_s = get_attr_double(g, "end_time_s");
@@ -359,11 +359,11 @@ void write_store(const fs::path& out, const StoreHeader& h, const std::vector<Jo
       for (const auto& j : scope) {
         index.push_back(static_cast<long long>(j.index));
         id.push_back(j.id);
-        variant.push_back(j.variant);
-        Fr.push_back(j.Fr);
-        H.push_back(j.H_over_lambda);
-        L.push_back(j.lambda_over_L);
-        heading.push_back(j.heading_deg);
+        variant.push_back(j.point.variant);
+        Fr.push_back(j.point.Fr);
+        H.push_back(j.point.H_over_lambda);
+        L.push_back(j.point.lambda_over_L);
+        heading.push_back(j.point.heading_deg);
         const auto it = runs.find(j.id);
         if (it == runs.end()) {
           status.emplace_back("pending");
@@ -447,13 +447,13 @@ StoreContents read_store(const fs::path& out, bool read_traces) {
     RunRecord r;
     r.job_index = static_cast<std::size_t>(index[i]);
     r.job_id = id[i];
-    r.variant = variant[i];
-    if (const std::string why = variant_name_problem(r.variant); !why.empty())
+    r.point.variant = variant[i];
+    if (const std::string why = variant_name_problem(r.point.variant); !why.empty())
       bad_layout(s, "dataset /summary/variant row " + std::to_string(i) + ": " + why);
-    r.Fr = Fr[i];
-    r.H_over_lambda = H[i];
-    r.lambda_over_L = L[i];
-    r.heading_deg = heading[i];
+    r.point.Fr = Fr[i];
+    r.point.H_over_lambda = H[i];
+    r.point.lambda_over_L = L[i];
+    r.point.heading_deg = heading[i];
     r.status = status[i];
     r.end_time_s = end_time[i];
     r.dt_s = dt[i];

@@ -37,8 +37,8 @@ class StoreError : public std::runtime_error {
 /// One run: its job, how it ended and its trace (rows x channels, row-major, SI).
 struct RunRecord {
   std::size_t job_index = 0;
-  std::string job_id, variant;
-  double Fr = 0, H_over_lambda = 0, lambda_over_L = 0, heading_deg = 0;
+  std::string job_id;
+  RunPoint point;
   std::string status = "pending";  ///< pending, completed, capsized, diverged, failed
   std::string message;
   double end_time_s = 0, dt_s = 0;

@@ -65,11 +65,7 @@ inline sweep::RunRecord synthetic_record(const SyntheticRun& r, const CaseConsta
   sweep::RunRecord rec;
   rec.job_index = index;
   rec.job_id = id;
-  rec.variant = r.variant;
-  rec.Fr = r.Fr;
-  rec.H_over_lambda = r.H_over_lambda;
-  rec.lambda_over_L = r.lambda_over_L;
-  rec.heading_deg = r.heading_deg;
+  rec.point = {r.variant, r.Fr, r.H_over_lambda, r.lambda_over_L, r.heading_deg};
   rec.status = r.b.status;
   rec.end_time_s = 20;
   rec.dt_s = 0.1;
@@ -128,11 +124,7 @@ inline void write_synthetic_store(const fs::path& out, const std::vector<Synthet
     sweep::Job j;
     j.index = i;
     j.id = id;
-    j.variant = runs[i].variant;
-    j.Fr = runs[i].Fr;
-    j.H_over_lambda = runs[i].H_over_lambda;
-    j.lambda_over_L = runs[i].lambda_over_L;
-    j.heading_deg = runs[i].heading_deg;
+    j.point = {runs[i].variant, runs[i].Fr, runs[i].H_over_lambda, runs[i].lambda_over_L, runs[i].heading_deg};
     jobs.push_back(j);
     if (runs[i].b.status == "pending") continue;
     locs.emplace(j.id, sweep::write_part(parts, synthetic_record(runs[i], k, i, j.id)));

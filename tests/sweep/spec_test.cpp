@@ -59,9 +59,9 @@ TEST(SweepSpec, RangeIsInclusiveOfToWithinRoundingAndValuesAreRounded) {
   const auto jobs = expand(s);
   EXPECT_EQ(jobs.size(), 9u * 10u * 11u * 2u);
   // Order: variant, Fr, H/lambda, lambda/L, heading (fastest).
-  EXPECT_EQ(jobs[0].heading_deg, 0);
-  EXPECT_EQ(jobs[1].heading_deg, 20);
-  EXPECT_EQ(jobs[2].lambda_over_L, 1.1);
+  EXPECT_EQ(jobs[0].point.heading_deg, 0);
+  EXPECT_EQ(jobs[1].point.heading_deg, 20);
+  EXPECT_EQ(jobs[2].point.lambda_over_L, 1.1);
   for (std::size_t i = 0; i < jobs.size(); ++i) EXPECT_EQ(jobs[i].index, i);
 }
 
@@ -153,7 +153,7 @@ TEST(SweepSpec, RefineIsReadCheckedAndLeftOutOfTheKeyAndIds) {
   // A refinement point is a job like a grid point: the same id for the same values.
   const Job j = job_at(base, {"bare", 0.5, 0.06, 1.5, 20}, 99);
   for (const Job& g : expand(base))
-    if (g.Fr == 0.5 && g.lambda_over_L == 1.5 && g.heading_deg == 20) {
+    if (g.point.Fr == 0.5 && g.point.lambda_over_L == 1.5 && g.point.heading_deg == 20) {
       EXPECT_EQ(j.id, g.id);
     }
   // Refinement points lie inside the grid: variant and heading of the grid, every other

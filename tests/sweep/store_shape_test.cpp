@@ -17,14 +17,9 @@ const std::string kId = "00000000000000a1";
 
 // A compacted one-run store, as a sweep leaves it.
 fs::path one_run_store(const fs::path& dir) {
-  const auto on_the_grid = [](auto& x) {  // a Job and its RunRecord share these
-    x.variant = "bare";
-    x.Fr = 0.3;
-    x.H_over_lambda = 0.06;
-    x.lambda_over_L = 1.0;
-  };
+  const RunPoint on_the_grid{"bare", 0.3, 0.06, 1.0, 0.0};  // a Job and its RunRecord share it
   RunRecord r;
-  on_the_grid(r);
+  r.point = on_the_grid;
   r.job_id = kId;
   r.status = "completed";
   r.end_time_s = 1;
@@ -42,7 +37,7 @@ fs::path one_run_store(const fs::path& dir) {
   h.case_text = read_text(kCase);
   h.state = "complete";
   Job j;
-  on_the_grid(j);
+  j.point = on_the_grid;
   j.id = kId;
   write_store(out, h, {j}, runs, true);
   fs::remove_all(StorePaths{out}.parts());

@@ -176,12 +176,12 @@ TEST(SweepCli, RefineAddsRunsWhereLabelsChangeAndAResumeWithoutItKeepsThem) {
   ASSERT_GT(c.summary.size(), 5u) << "the heading-20 line changes label (the test's premise)";
   std::set<double> grid = {0.3, 0.35, 0.4, 0.45, 0.5};
   for (std::size_t i = 0; i < c.summary.size(); ++i) {
-    EXPECT_EQ(grid.count(c.summary[i].Fr) > 0, i < 5) << i << ": grid first, then refinement";
+    EXPECT_EQ(grid.count(c.summary[i].point.Fr) > 0, i < 5) << i << ": grid first, then refinement";
     EXPECT_EQ(c.summary[i].job_index, i);
     EXPECT_EQ(c.summary[i].status, "completed");
   }
   for (std::size_t i = 5; i < c.summary.size(); ++i)
-    EXPECT_NEAR(std::fmod(c.summary[i].Fr + 1e-9, 0.025), 0.0, 2e-9) << "a midpoint of the 0.05 grid";
+    EXPECT_NEAR(std::fmod(c.summary[i].point.Fr + 1e-9, 0.025), 0.0, 2e-9) << "a midpoint of the 0.05 grid";
   const std::size_t refined = c.summary.size();
   r = run_broach({"sweep", (d / "spec.json").string(), "-o", out.string(), "--resume"}, d);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -211,9 +211,9 @@ TEST(SweepCli, RefineAlongWaveLengthBisectsTheLambdaIntervalsAndMapsListTheirBou
   const auto c = read_store(out, true);
   ASSERT_GT(c.summary.size(), 3u) << "the labels change along lambda/L at Fr 0.4 (the test's premise)";
   for (std::size_t i = 3; i < c.summary.size(); ++i) {
-    EXPECT_EQ(c.summary[i].Fr, 0.4);
-    EXPECT_NEAR(std::fmod(c.summary[i].lambda_over_L + 1e-9, 0.125), 0.0, 2e-9) << "a midpoint of the 0.5 grid";
-    EXPECT_NE(std::fmod(c.summary[i].lambda_over_L + 1e-9, 0.5), 0.0);
+    EXPECT_EQ(c.summary[i].point.Fr, 0.4);
+    EXPECT_NEAR(std::fmod(c.summary[i].point.lambda_over_L + 1e-9, 0.125), 0.0, 2e-9) << "a midpoint of the 0.5 grid";
+    EXPECT_NE(std::fmod(c.summary[i].point.lambda_over_L + 1e-9, 0.5), 0.0);
   }
   // A resume without --refine keeps the runs off the grid in lambda/L.
   r = run_broach({"sweep", (d / "spec.json").string(), "-o", out.string(), "--resume"}, d);
