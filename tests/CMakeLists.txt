@@ -51,6 +51,11 @@ add_test(NAME Install.BroachRunsFromThePrefixAndFindsItsScripts
                  -DCASE=${PROJECT_SOURCE_DIR}/cases/knrm-concept2/case.json -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.cmake)
 set_tests_properties(Install.BroachRunsFromThePrefixAndFindsItsScripts PROPERTIES TIMEOUT 300
   ENVIRONMENT "BROACH_CACHE_DIR=${BROACH_TEST_CACHE_DIR}")
+# scripts/same_runs.py, which tells whether two stores hold the same runs bit for bit.
+add_test(NAME SameRuns.Script
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/scripts -p same_runs_test.py
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(SameRuns.Script PROPERTIES TIMEOUT 60)
 # The threshold figures of scripts/plot_quasi_steady.py: one per plane of the data.
 add_test(NAME PlotQuasiSteady.Script
          COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/tests/scripts -p plot_quasi_steady_test.py
