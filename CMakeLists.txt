@@ -30,7 +30,9 @@ add_library(broach_options INTERFACE)
 target_compile_features(broach_options INTERFACE cxx_std_20)
 target_compile_options(broach_options INTERFACE -Wall -Wextra -Wpedantic)
 if(BROACH_WERROR)
-  target_compile_options(broach_options INTERFACE -Werror)
+  # GCC 12's -Wmaybe-uninitialized reports false positives in inlined std::string code at
+  # -O3 (a value-initialised aggregate holding strings): shown, but not fatal.
+  target_compile_options(broach_options INTERFACE -Werror -Wno-error=maybe-uninitialized)
 endif()
 # Determinism: no fused multiply-add contraction differences between code paths.
 target_compile_options(broach_options INTERFACE -ffp-contract=off)

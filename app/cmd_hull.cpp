@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/hull_report.hpp"
 #include "app/wetted_export.hpp"
 #include "solver/case.hpp"
 #include "solver/craft_geometry.hpp"
@@ -45,7 +46,6 @@ namespace broach::app {
 namespace {
 
 namespace fs = std::filesystem;
-using ojson = nlohmann::ordered_json;
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr int kPanelsAlongMin = 4, kPanelsAlongMax = 2000;  // as /mesh/panels_along
 // Sea water (Table 1's displacement is in sea water); mesh mode has no case to read it from.
@@ -63,31 +63,6 @@ struct HullOptions {
   bool mesh_quality = false;  // add the panel-quality report (mesh_quality.hpp)
   bool force = false;    // replace existing --export files
   int panels_along = 0;  // 0: the case's own resolution
-};
-
-// One quantity of the report: the same rows drive the text table and the JSON keys, so
-// the two cannot disagree. A key that appears in two sections is written to JSON once.
-struct Row {
-  std::string label;
-  std::string unit;
-  std::string key;
-  int precision;
-  std::vector<double> values;  // one per column (variant)
-  std::string note;
-};
-struct Section {
-  std::string title;
-  std::vector<Row> rows;
-};
-
-struct Report {
-  std::vector<std::string> columns;  // variant names (case) or the mesh's file name
-  std::vector<std::string> header;   // free text lines above the tables (text output)
-  std::vector<ojson> meta;           // per column: leading JSON keys (names, frame, ...)
-  std::vector<Section> sections;
-  // GZ curve, per column: (heel, GZ, trim); empty in mesh mode.
-  std::vector<std::vector<GZPoint>> gz;
-  std::vector<std::string> exported;  // per column: the exported file, or empty
 };
 
 // ---- input checks ----------------------------------------------------------------------
@@ -379,100 +354,6 @@ Report mesh_report(const MeshFile& file) {
   m["frame"] = frame;
   rep.meta.push_back(std::move(m));
   return rep;
-}
-
-// ---- output ------------------------------------------------------------------------------
-
-ojson column_json(const Report& rep, std::size_t k) {
-  ojson j = rep.meta[k];
-  for (const auto& s : rep.sections)
-    for (const auto& r : s.rows)
-      if (!j.contains(r.key)) j[r.key] = r.values[k];
-  if (!rep.gz.empty()) {
-    ojson gz = ojson::array();
-    for (const auto& g : rep.gz[k])
-      gz.push_back({{"heel_deg", std::round(g.heel_rad / kDeg * 1e9) / 1e9},
-                    {"GZ_m", g.GZ_m},
-                    {"trim_deg", g.trim_rad / kDeg}});
-    j["GZ"] = gz;
-  }
-  if (k < rep.exported.size() && !rep.exported[k].empty()) j["exported_file"] = rep.exported[k];
-  return j;
-}
-
-void print_json(const Report& rep, bool keyed_by_column, std::ostream& out) {
-  ojson j;
-  if (keyed_by_column)
-    for (std::size_t k = 0; k < rep.columns.size(); ++k) j[rep.columns[k]] = column_json(rep, k);
-  else
-    j = column_json(rep, 0);
-  out << j.dump(2) << "\n";
-}
-
-void print_text(const Report& rep, std::ostream& out) {
-  std::size_t wl = 8, wu = 4;
-  for (const auto& s : rep.sections)
-    for (const auto& r : s.rows)
-      wl = std::max(wl, r.label.size()), wu = std::max(wu, r.unit.size());
-  std::vector<std::size_t> wc;
-  for (const auto& c : rep.columns) wc.push_back(std::max<std::size_t>(10, c.size()));
-  auto cell = [](double v, int p) {
-    std::ostringstream s;
-    // Values that round to zero print as 0, not -0.
-    if (std::isfinite(v))
-      s << std::fixed << std::setprecision(p) << (std::abs(v) < 0.5 * std::pow(10.0, -p) ? 0.0 : v);
-    else
-      s << "-";
-    return s.str();
-  };
-  for (const auto& h : rep.header) out << h << "\n";
-  auto column_header = [&](const std::string& first, const std::string& unit) {
-    out << "  " << std::left << std::setw(static_cast<int>(wl)) << first << "  "
-        << std::setw(static_cast<int>(wu)) << unit;
-    for (std::size_t k = 0; k < rep.columns.size(); ++k)
-      out << "  " << std::right << std::setw(static_cast<int>(wc[k])) << rep.columns[k];
-    out << "\n";
-  };
-  for (const auto& s : rep.sections) {
-    out << "\n" << s.title << "\n";
-    column_header("quantity", "unit");
-    for (const auto& r : s.rows) {
-      out << "  " << std::left << std::setw(static_cast<int>(wl)) << r.label << "  "
-          << std::setw(static_cast<int>(wu)) << r.unit;
-      for (std::size_t k = 0; k < r.values.size(); ++k)
-        out << "  " << std::right << std::setw(static_cast<int>(wc[k]))
-            << cell(r.values[k], r.precision);
-      if (!r.note.empty()) out << "  " << r.note;
-      out << "\n";
-    }
-  }
-  if (!rep.gz.empty()) {
-    out << "\nGZ curve (righting lever at constant displacement, free trim; heel positive "
-           "starboard down)\n";
-    out << "  " << std::right << std::setw(8) << "heel deg";
-    for (std::size_t k = 0; k < rep.columns.size(); ++k)
-      out << "  " << std::setw(static_cast<int>(std::max<std::size_t>(wc[k], 7)))
-          << rep.columns[k] + " GZ m"
-          << "  " << std::setw(9) << "trim deg";
-    out << "\n";
-    for (std::size_t i = 0; i < rep.gz.front().size(); ++i) {
-      out << "  " << std::setw(8) << cell(rep.gz.front()[i].heel_rad / kDeg, 0);
-      for (std::size_t k = 0; k < rep.columns.size(); ++k) {
-        const std::string head = rep.columns[k] + " GZ m";
-        out << "  " << std::setw(static_cast<int>(std::max<std::size_t>({wc[k], 7, head.size()})))
-            << cell(rep.gz[k][i].GZ_m, 3) << "  " << std::setw(9)
-            << cell(rep.gz[k][i].trim_rad / kDeg, 2);
-      }
-      out << "\n";
-    }
-  }
-  bool any = false;
-  for (const auto& e : rep.exported)
-    if (!e.empty()) {
-      if (!any) out << "\n";
-      any = true;
-      out << "mesh written to " << e << "\n";
-    }
 }
 
 // ---- export ------------------------------------------------------------------------------

@@ -155,7 +155,10 @@ TEST(SweepStore, CompactionWithoutRoomIsRefusedAsADiskFullBeforeItStarts) {
   { std::ofstream(part) << ""; }
   fs::resize_file(part, free_bytes + (std::uintmax_t{1} << 30));  // sparse: takes no room
   std::map<std::string, RunLocation> runs;
-  runs.emplace("r", RunLocation{part, "/", {}});
+  RunLocation at;
+  at.file = part;
+  at.object = "/";
+  runs.emplace("r", at);
   try {
     check_space_to_compact(d / "out.h5", runs);
     FAIL() << "no error";
