@@ -182,7 +182,10 @@ void add_maps_command(CLI::App& app) {
     std::cout << "Surf-riding thresholds of the craft: " << threshold_note << "\n";
     postproc::print_threshold_distances(std::cout, r.threshold_distances);
     std::cout << "Numbers: " << (std::filesystem::path(o->out) / "cells.csv").string() << ", "
-              << (std::filesystem::path(o->out) / "boundaries.csv").string() << ", figures.json\n";
+              << (std::filesystem::path(o->out) / "boundaries.csv").string();
+    for (const auto& f : r.files)  // the boundaries along lambda/L and H/lambda, when written
+      if (f.filename().string().rfind("boundaries_along_", 0) == 0) std::cout << ", " << f.filename().string();
+    std::cout << ", figures.json\n";
     if (!o->no_plots) draw_figures(std::filesystem::path(o->out) / "figures.json", r.index);
   });
 }
