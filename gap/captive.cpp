@@ -17,12 +17,6 @@ namespace broach::gap {
 namespace {
 constexpr double kDeg = std::numbers::pi / 180;
 
-std::size_t model_index(const Craft& craft, std::string_view name) {
-  for (std::size_t i = 0; i < craft.forces.size(); ++i)
-    if (craft.forces[i]->name() == name) return i;
-  throw std::logic_error("captive rig: the craft has no \"" + std::string(name) + "\" model");
-}
-
 // Standard normal deviates by Box-Muller from the raw 64-bit outputs (std::normal_distribution
 // is implementation-defined; this is reproducible across standard libraries).
 class Normal {
@@ -59,52 +53,57 @@ Case memoryless(const Case& c) {
 CaptiveRig::CaptiveRig(const Case& c, const std::string& variant, const BuildOptions& build)
     : built_(std::make_unique<BuiltCraft>(build_craft_model(memoryless(c), variant, build))),
       env_(c.environment) {
-  Craft& craft = built_->craft;
+  const Craft& craft = built_->craft;
   speed_basis_ = force_models_of(c).corrections.speed;
   basis_ = prime_basis(built_->geometry, env_, speed_basis_);
-  base_added_mass_ = craft.body.added_mass_b;
-  craft.forces.push_back(std::make_unique<Corrections>(CorrectionsConfig{{}, "", speed_basis_}, basis_));
-  extra_index_ = craft.forces.size() - 1;
-  resistance_index_ = model_index(craft, "resistance");
   resistance_config_ = force_models_of(c).resistance;
+  const auto* resistance = dynamic_cast<const CalmWaterResistance*>(craft.find_model("resistance"));
+  if (!resistance) throw std::logic_error("captive rig: the craft has no resistance model");
   // The built craft's k: the case's, plus any form-factor change of its corrections file.
-  base_resistance_k_ =
-      dynamic_cast<const CalmWaterResistance&>(*craft.forces[resistance_index_]).config().form_factor_k;
+  base_resistance_k_ = resistance->config().form_factor_k;
   z_rest_ = -built_->geometry.zG_above_water_m;
   trim_rest_ = built_->geometry.rest.pose.trim_rad;
+  remake();
+}
+
+void CaptiveRig::remake() {
+  const Craft& base = built_->craft;
+  const auto* built = dynamic_cast<const CalmWaterResistance*>(base.find_model("resistance"));
+  ResistanceConfig cfg = resistance_config_;
+  cfg.form_factor_k = base_resistance_k_ + dk_;
+  auto extra = std::make_shared<Corrections>(CorrectionsConfig{extra_, "", speed_basis_}, basis_);
+  const Matrix6d extra_added_mass = extra->added_mass_b();
+  craft_ = std::make_unique<const Craft>(with_models(
+      base, base.body.added_mass_b,
+      {{std::move(extra), "", extra_added_mass},
+       {std::make_shared<CalmWaterResistance>(built_->geometry, env_, cfg, built->thrust_z_above_base_m()),
+        "resistance"}}));
 }
 
 void CaptiveRig::set_extra_terms(const std::vector<CorrectionTerm>& terms) {
   extra_ = terms;
-  Craft& craft = built_->craft;
-  auto model = std::make_unique<Corrections>(CorrectionsConfig{terms, "", speed_basis_}, basis_);
-  craft.body.added_mass_b = base_added_mass_ + model->added_mass_b();
-  craft.forces[extra_index_] = std::move(model);
+  remake();
 }
 
 void CaptiveRig::set_form_factor_delta(double dk) {
   dk_ = dk;
-  ResistanceConfig cfg = resistance_config_;
-  cfg.form_factor_k = base_resistance_k_ + dk;
-  const auto& built = dynamic_cast<const CalmWaterResistance&>(*built_->craft.forces[resistance_index_]);
-  built_->craft.forces[resistance_index_] =
-      std::make_unique<CalmWaterResistance>(built_->geometry, env_, cfg, built.thrust_z_above_base_m());
+  remake();
 }
 
-double CaptiveRig::speed_of(double Fr) const { return built_->craft.froude_to_speed(Fr); }
+double CaptiveRig::speed_of(double Fr) const { return craft_->froude_to_speed(Fr); }
 
 Wrench CaptiveRig::tare(double phi) const {
   EquilibriumProblem p;
   p.state.position_e = Eigen::Vector3d(0, 0, z_rest_);
   p.state.euler_rad = Eigen::Vector3d(phi, trim_rest_, 0);
   p.free = {EquilibriumDof::heave, EquilibriumDof::pitch};
-  const EquilibriumSolution s = solve_equilibrium(built_->craft, p);
+  const EquilibriumSolution s = solve_equilibrium(*craft_, p);
   if (!s.converged) throw std::runtime_error("captive: no hydrostatic equilibrium at heel " + std::to_string(phi / kDeg));
   return s.wrench;
 }
 
 CaptivePoint CaptiveRig::measure(TestType type, const std::vector<double>& in) const {
-  const Craft& craft = built_->craft;
+  const Craft& craft = *craft_;
   CaptivePoint out;
   const double Fr = in.at(0), U = speed_of(Fr);
   out.kinematics.U_mps = U;

@@ -13,7 +13,7 @@
 //   W_tare the same sum at zero speed, same heel, heave and pitch at their hydrostatic
 //   equilibrium (the dynamometer's zero-speed tare: it removes the hydrostatic restoring
 //   moment and the weight); -A nudot the reaction of the constant added mass A
-//   (craft.body.added_mass_b, the correction block's vdot'/rdot' terms included) to the
+//   (craft().body.added_mass_b, the correction block's vdot'/rdot' terms included) to the
 //   prescribed body accelerations. The rig's radiation is memoryless (the
 //   constant model: a case with the default convolution radiation is measured with
 //   "radiation": {"model": "constant"}), so the quasi-steady evaluation at each phase of
@@ -75,7 +75,10 @@ class CaptiveRig {
   double base_form_factor() const { return base_resistance_k_; }
 
   const PrimeBasis& basis() const { return basis_; }
+  /// The case's craft as built (geometry, mesh, models before the rig's changes).
   const BuiltCraft& built() const { return *built_; }
+  /// The craft the rig measures: the built one with the extra terms and form factor.
+  const Craft& craft() const { return *craft_; }
   double speed_of(double Fr) const;
 
   /// One point: `inputs` as input_columns(type). Throws std::runtime_error if the
@@ -87,11 +90,11 @@ class CaptiveRig {
 
  private:
   Wrench tare(double phi_rad) const;
+  void remake();  ///< craft_ from built_ with the current extra terms and form factor
   std::unique_ptr<BuiltCraft> built_;
+  std::unique_ptr<const Craft> craft_;
   PrimeBasis basis_;
   SpeedBasis speed_basis_ = SpeedBasis::instantaneous;
-  Matrix6d base_added_mass_ = Matrix6d::Zero();
-  std::size_t extra_index_ = 0, resistance_index_ = 0;
   std::vector<CorrectionTerm> extra_;
   double dk_ = 0, base_resistance_k_ = 0;
   ResistanceConfig resistance_config_;  ///< the case's section, before any form-factor change

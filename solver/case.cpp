@@ -203,7 +203,7 @@ Case parse_case(const nlohmann::json& j, InputIssues& issues) {
     c.variants.push_back({"bare", false, false});
   }
   c.default_variant = r.string_or("default_variant", c.variants.empty() ? "bare" : c.variants.front().name);
-  for (const char* s : {"autopilot", "radiation", "resistance", "waterjet", "manoeuvring", "corrections"})
+  for (const char* s : {"force_models", "autopilot", "radiation", "resistance", "waterjet", "manoeuvring", "corrections"})
     if (r.has(s)) r.raw(s);  // read below, by parse_force_model_sections
   r.reject_unknown();
   c.force_models = std::make_shared<const ForceModelSections>(parse_force_model_sections(j, issues));

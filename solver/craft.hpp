@@ -2,6 +2,7 @@
 // The immutable model of one craft (a case and one of its variants), shared read-only by
 // every run of a sweep: rigid-body inertia, added mass, the force models in evaluation
 // order, the autopilot. Each run owns its own workspaces (RunWorkspace).
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -13,18 +14,21 @@
 
 namespace broach {
 
+/// Immutable: every member is const, so a craft is made whole (build_craft_model,
+/// with_models) and never edited afterwards. The force models are shared, read-only, by
+/// the crafts made from one another.
 struct Craft {
-  std::string case_name;
-  std::string variant;
-  RigidBody body;
+  const std::string case_name{};
+  const std::string variant{};
+  const RigidBody body{};
   /// Evaluated in this order; the hydrostatic + Froude-Krylov model comes first (it
   /// measures the wetted surface for the friction model).
-  std::vector<std::unique_ptr<ForceModel>> forces;
-  AutopilotConfig autopilot;
-  double rho_kg_m3 = 1025;
-  double g_m_s2 = 9.81;
-  double Lpp_m = 1;
-  double panel_length_m = 1;  ///< typical panel length (Lpp / panels along): the step rule
+  const std::vector<std::shared_ptr<const ForceModel>> forces{};
+  const AutopilotConfig autopilot{};
+  const double rho_kg_m3 = 1025;
+  const double g_m_s2 = 9.81;
+  const double Lpp_m = 1;
+  const double panel_length_m = 1;  ///< typical panel length (Lpp / panels along): the step rule
 
   double froude_to_speed(double Fr) const { return Fr * std::sqrt(g_m_s2 * Lpp_m); }
   /// The first force model called `name` (ForceModel::name()), or nullptr.
@@ -34,6 +38,22 @@ struct Craft {
     return nullptr;
   }
 };
+
+/// A model that replaces the craft's model called `replaces` (ForceModel::name()), or is
+/// added after the others when `replaces` is empty; `added_mass_b` goes to the left-hand
+/// side.
+struct ModelOverride {
+  std::shared_ptr<const ForceModel> model;
+  std::string replaces;
+  Matrix6d added_mass_b = Matrix6d::Zero();
+};
+
+/// A new craft: `base` with its added mass set to `added_mass_b` plus the overrides'
+/// terms, and their models in place (a captive rig's extra terms, a changed form factor).
+Craft with_models(const Craft& base, const Matrix6d& added_mass_b, const std::vector<ModelOverride>& overrides);
+
+/// A new craft: `base` with only the models named (ForceModel::name()), in its order.
+Craft with_only(const Craft& base, std::initializer_list<std::string_view> names);
 
 /// Per-run scratch: one workspace per force model.
 struct RunWorkspace {

@@ -1,8 +1,10 @@
 #include "solver/force_sections.hpp"
 
+#include <algorithm>
 #include <numbers>
 #include <stdexcept>
 
+#include "solver/force_registry.hpp"
 #include "solver/json_reader.hpp"
 
 namespace broach {
@@ -40,6 +42,38 @@ RadiationSettings parse_radiation(const nlohmann::json& j, InputIssues& issues) 
   return s;
 }
 
+// "force_models": the registry's names the case uses (all of them when absent).
+std::vector<std::string> parse_model_list(const nlohmann::json& root, InputIssues& issues) {
+  const std::vector<std::string> known = force_model_names();
+  if (!root.is_object() || !root.contains("force_models")) return known;
+  const nlohmann::json& list = root.at("force_models");
+  if (!list.is_array()) {
+    issues.add("/force_models", "expected a list of force-model names");
+    return known;
+  }
+  std::string choices;
+  for (const auto& n : known) choices += (choices.empty() ? "" : ", ") + n;
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string where = "/force_models/" + std::to_string(i);
+    if (!list[i].is_string()) {
+      issues.add(where, "expected a force-model name");
+      continue;
+    }
+    const std::string name = list[i].get<std::string>();
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      issues.add(where, "unknown force model \"" + name + "\": expected one of " + choices);
+    else if (std::find(out.begin(), out.end(), name) != out.end())
+      issues.add(where, "\"" + name + "\" is listed twice");
+    else
+      out.push_back(name);
+  }
+  const auto has = [&](const char* n) { return std::find(out.begin(), out.end(), n) != out.end(); };
+  if (has("resistance") && !has("froude_krylov"))
+    issues.add("/force_models", "resistance needs froude_krylov (it measures the wetted surface the friction acts on)");
+  return out;
+}
+
 }  // namespace
 
 ForceModelSections parse_force_model_sections(const nlohmann::json& root, InputIssues& issues) {
@@ -48,6 +82,7 @@ ForceModelSections parse_force_model_sections(const nlohmann::json& root, InputI
     return root.is_object() && root.contains(name) ? root.at(name) : empty;
   };
   ForceModelSections f;
+  f.models = parse_model_list(root, issues);
   f.autopilot = parse_autopilot(section("autopilot"), issues);
   f.radiation = parse_radiation(section("radiation"), issues);
   JsonReader resistance_reader(section("resistance"), "/resistance", issues);

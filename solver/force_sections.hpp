@@ -8,11 +8,13 @@
 //   "waterjet"     WaterjetConfig (solver/forces/waterjet.hpp)
 //   "manoeuvring"  {"hull", "crossflow_drag", "skeg_lift", "roll_damping"}
 //   "corrections"  CorrectionsConfig (solver/forces/corrections.hpp)
+//   "force_models" the list of models to build (force_registry.hpp; default: all)
 // A section left out takes its defaults. build_craft_model configures the models from
 // these values.
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "solver/control/autopilot.hpp"
 #include "solver/forces/corrections.hpp"
@@ -40,6 +42,9 @@ struct RadiationSettings {
 };
 
 struct ForceModelSections {
+  /// "force_models": the models the craft is built with, by their registry names
+  /// (force_registry.hpp); every one of them when the case does not say.
+  std::vector<std::string> models;
   AutopilotConfig autopilot;
   RadiationSettings radiation;
   ResistanceConfig resistance;

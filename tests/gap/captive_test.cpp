@@ -15,7 +15,7 @@ using testing::knrm_rig;
 constexpr double kDeg = std::numbers::pi / 180;
 
 const Manoeuvring& hull_model(const CaptiveRig& rig) {
-  for (const auto& f : rig.built().craft.forces)
+  for (const auto& f : rig.craft().forces)
     if (f->name() == "manoeuvring") return dynamic_cast<const Manoeuvring&>(*f);
   throw std::logic_error("no manoeuvring model");
 }
@@ -51,7 +51,7 @@ TEST(CaptiveSwayOscillation, QuadratureIsLinearDampingAndInPhaseIsAddedMass) {
   const double w = 0.126, a = 0.75, Fr = 0.96, U = rig.speed_of(Fr);
   const auto v = rig.measure(TestType::sway_oscillation, {Fr, w, a}).values;
   const double in_phase = v[0] * std::cos(v[1] * kDeg), quad = v[0] * std::sin(v[1] * kDeg);
-  const double A22 = rig.built().craft.body.added_mass_b(1, 1);
+  const double A22 = rig.craft().body.added_mass_b(1, 1);
   const double q = rig.basis().force_scale() * U * U;
   EXPECT_NEAR(in_phase, A22 * a * w * w / q, 1e-3 * A22 * a * w * w / q);
   const double Yv = hull_model(rig).derivatives().Yv;

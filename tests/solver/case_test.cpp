@@ -1,6 +1,7 @@
 // Reading a case: the KNRM case parses; bad input gives every issue at once, each named
 // by its JSON path (or line and column for malformed JSON).
 #include "solver/case.hpp"
+#include "solver/force_registry.hpp"
 #include "solver/force_sections.hpp"
 
 #include <gtest/gtest.h>
@@ -91,6 +92,28 @@ TEST(CaseParse, NegativeLengthRejectedWithItsPath) {
   const auto v = issues_of(j);
   EXPECT_TRUE(names(v, "/hull/chine/beam_m")) << dump(v);
   EXPECT_TRUE(names(v, "/appendages/skegs/span_m")) << dump(v);
+}
+
+// "force_models" names registry entries: an unknown name, a repeat or a non-string is
+// refused at load with its index, and the friction of "resistance" needs the wetted
+// surface that "froude_krylov" measures.
+TEST(CaseParse, ForceModelListNamesKnownModelsOnceEach) {
+  auto j = knrm();
+  j["force_models"] = {"froude_krylov", "waterjet", "froude_krylov", "froude_krylv", 3};
+  auto v = issues_of(j);
+  EXPECT_TRUE(names(v, "/force_models/2")) << dump(v);  // listed twice
+  EXPECT_TRUE(names(v, "/force_models/3")) << dump(v);  // unknown
+  EXPECT_TRUE(names(v, "/force_models/4")) << dump(v);  // not a name
+  EXPECT_FALSE(names(v, "/force_models/0")) << dump(v);
+  EXPECT_NE(dump(v).find("expected one of froude_krylov, radiation,"), std::string::npos) << dump(v);
+  j["force_models"] = {"resistance", "waterjet"};
+  v = issues_of(j);
+  EXPECT_TRUE(names(v, "/force_models")) << dump(v);
+  j["force_models"] = "froude_krylov";
+  EXPECT_TRUE(names(issues_of(j), "/force_models"));
+  j.erase("force_models");
+  InputIssues none;
+  EXPECT_EQ(force_models_of(parse_case(j, none)).models, force_model_names());
 }
 
 TEST(CaseParse, UnknownVariantAndAppendageRejected) {

@@ -183,8 +183,8 @@ TEST(CumminsHarmonicMotion, MemoryForceEqualsFrequencyDomainForceLessInfiniteAdd
 // and the extrema spacing is not one mode's period; they are reported (docs/radiation.md)
 // and only checked to decay (ζ > 0.1) with a period between 1.5 and 4 s.
 TEST(CumminsFreeDecay, PeriodsAndDampingMatchFrequencyDomainPrediction) {
-  BuiltCraft& b = convolution_craft();
-  Craft& craft = b.craft;
+  const BuiltCraft& b = convolution_craft();
+  const Craft& craft = b.craft;
   const CumminsRadiation& cr = cummins_of(craft);
   const radiation::RetardationFunctions& ret = cr.retardation();
   const double rho_g = craft.rho_kg_m3 * craft.g_m_s2;
@@ -197,29 +197,15 @@ TEST(CumminsFreeDecay, PeriodsAndDampingMatchFrequencyDomainPrediction) {
   const double z_rest = -g.zG_above_water_m, trim_rest = g.rest.pose.trim_rad;
   const int dof6[3] = {2, 3, 4};
   const char* names[3] = {"heave", "roll", "pitch"};
-  // Hydrostatics and radiation only: the two models are lent to a decay craft and given
-  // back at the end of the test (the shared craft serves the other tests).
-  Craft decay;
-  decay.body = craft.body;
-  decay.rho_kg_m3 = craft.rho_kg_m3;
-  decay.g_m_s2 = craft.g_m_s2;
-  decay.autopilot.enabled = false;
-  struct Lend {
-    Craft& from;
-    Craft& to;
-    std::vector<std::size_t> idx;
-    Lend(Craft& f, Craft& t) : from(f), to(t) {
-      for (std::size_t k = 0; k < from.forces.size(); ++k)
-        if (from.forces[k]->name() == "froude_krylov_hydrostatic" ||
-            from.forces[k]->name() == "cummins_radiation") {
-          idx.push_back(k);
-          to.forces.push_back(std::move(from.forces[k]));
-        }
-    }
-    ~Lend() {
-      for (std::size_t k = 0; k < idx.size(); ++k) from.forces[idx[k]] = std::move(to.forces[k]);
-    }
-  } lend(craft, decay);
+  // Hydrostatics and radiation only, on a craft of their own (the models are shared with
+  // the craft of the other tests, read-only).
+  AutopilotConfig off;
+  off.enabled = false;
+  const Craft decay{.body = craft.body,
+                    .forces = with_only(craft, {"froude_krylov_hydrostatic", "cummins_radiation"}).forces,
+                    .autopilot = off,
+                    .rho_kg_m3 = craft.rho_kg_m3,
+                    .g_m_s2 = craft.g_m_s2};
   for (int m = 0; m < 3; ++m) {
     double wn = 0, zeta = 0;
     {  // the uncoupled 1-DOF fixed point

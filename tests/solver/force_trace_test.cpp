@@ -191,9 +191,7 @@ TEST(ForceTrace, ChannelNamesAreUniqueWithUnitsAndInCraftOrder) {
   EXPECT_EQ(ch[ch.size() - 12].name, "gravity_X");
   EXPECT_EQ(ch.back().name, "coriolis_N");
   // A repeated model name gets _2 on its second use.
-  Craft twin;
-  twin.forces.push_back(std::make_unique<NamedModel>("jet"));
-  twin.forces.push_back(std::make_unique<NamedModel>("jet"));
+  const Craft twin{.forces = {std::make_shared<NamedModel>("jet"), std::make_shared<NamedModel>("jet")}};
   const std::vector<ForceChannel> t = force_channels(twin);
   ASSERT_EQ(t.size(), 24u);
   EXPECT_EQ(t[0].name, "jet_X");

@@ -18,13 +18,10 @@ namespace {
 using Eigen::Vector3d;
 constexpr double pi = std::numbers::pi;
 
-// Keeps only the named force models (the test process owns its craft).
-void keep_only(Craft& craft, std::initializer_list<std::string_view> names) {
-  std::vector<std::unique_ptr<ForceModel>> kept;
-  for (auto& f : craft.forces)
-    for (auto n : names)
-      if (f && f->name() == n) kept.push_back(std::move(f));
-  craft.forces = std::move(kept);
+// The KNRM case built with only the force models named (its "force_models" list).
+BuiltCraft knrm_with_only(const Case& c, std::vector<std::string> models) {
+  return build_craft_model(with_force_models(c, [&](ForceModelSections& f) { f.models = std::move(models); }),
+                           "bare", testing::cached());
 }
 
 // Hydrostatic stiffness about G in the body frame (z down, pitch bow up) for heave, roll,
@@ -79,10 +76,9 @@ double measured_period(const std::vector<double>& t, const std::vector<double>& 
 // motion with the hydrostatic stiffness from the waterplane and the mass plus Rankine
 // added mass.
 TEST(FreeDecay, HeavePitchRollPeriodsMatchLinearModesWithin3Percent) {
-  // Its own craft (forces are removed), with the constant radiation model's damping.
-  BuiltCraft b = build_craft_model(testing::knrm_case_constant_radiation(), "bare", testing::cached());
-  Craft& craft = b.craft;
-  keep_only(craft, {"froude_krylov_hydrostatic", "radiation_damping"});
+  // Hydrostatics and the constant radiation model's damping only.
+  const BuiltCraft b = knrm_with_only(testing::knrm_case_constant_radiation(), {"froude_krylov", "radiation"});
+  const Craft& craft = b.craft;
   const double rho_g = craft.rho_kg_m3 * craft.g_m_s2;
   const Matrix6d M = craft.body.total_mass();
   Matrix6d B = Matrix6d::Zero();
@@ -139,9 +135,8 @@ TEST(FreeDecay, HeavePitchRollPeriodsMatchLinearModesWithin3Percent) {
 // conservative and C_RB doing no work. RK4 at dt = 0.01 s over 20 s: relative drift of the
 // oscillation energy below 1e-4.
 TEST(EnergyConservation, UndampedCraftKeepsItsEnergyToIntegratorAccuracy) {
-  BuiltCraft b = build_craft_model(testing::knrm_case(), "bare", testing::cached());  // its own: forces are removed
-  Craft& craft = b.craft;
-  keep_only(craft, {"froude_krylov_hydrostatic"});
+  const BuiltCraft b = knrm_with_only(testing::knrm_case(), {"froude_krylov"});  // hydrostatics only
+  const Craft& craft = b.craft;
   const double rho = craft.rho_kg_m3, g = craft.g_m_s2;
   const Matrix6d M = craft.body.total_mass();
   const Mesh& mesh_h = b.model.mesh_h;
