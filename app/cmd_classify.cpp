@@ -39,7 +39,7 @@ nlohmann::json cell_json(const postproc::Cell& c) {
   j["H_over_lambda"] = c.H_over_lambda;
   j["lambda_over_L"] = c.lambda_over_L;
   j["heading_deg"] = c.heading_deg;
-  j["status"] = c.status;
+  j["status"] = sweep::status_text(c.status);
   j["surf"] = c.labelled ? nlohmann::json(c.surf) : nlohmann::json(nullptr);
   j["broach"] = c.labelled ? nlohmann::json(c.broach) : nlohmann::json(nullptr);
   if (!c.broach_side.empty()) j["broach_side"] = c.broach_side;
@@ -89,7 +89,7 @@ void classify_store_file(const std::string& file, const classify::ClassifyParams
     std::cout << std::left << std::setw(12) << c.variant << std::right << std::setw(8)
               << exact_text(c.heading_deg) << std::setw(8) << exact_text(c.Fr) << std::setw(7)
               << exact_text(c.H_over_lambda) << std::setw(7) << exact_text(c.lambda_over_L)
-              << "  " << std::left << std::setw(10) << c.status << std::setw(14)
+              << "  " << std::left << std::setw(10) << sweep::status_text(c.status) << std::setw(14)
               << (c.labelled ? c.surf : "-") << std::setw(9) << (c.labelled ? c.broach : "-")
               << std::right << std::setw(9) << fixed(c.max_heading_dev_deg, 1) << std::setw(9)
               << fixed(c.broach_time_s, 1) << std::setw(9) << fixed(c.mean_speed_vs_celerity_pct, 1)

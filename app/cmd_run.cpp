@@ -100,7 +100,7 @@ void add_run_command(CLI::App& app) {
       sweep::run_sweep(so);
       const sweep::StoreContents sc = sweep::read_store(o->h5, true);
       const sweep::RunRecord& rec = sc.runs.begin()->second;
-      r.status = parse_run_status(rec.status).value_or(RunStatus::failed);
+      r.status = rec.status.value_or(RunStatus::failed);
       r.message = rec.message;
       r.end_time_s = rec.end_time_s;
       r.dt_s = rec.dt_s;
@@ -116,8 +116,8 @@ void add_run_command(CLI::App& app) {
             {rec.force_names[k], rec.force_units[k], rec.force_descriptions[k]});
       r.trace.forces = rec.forces;
       cond.heading_rad = o->req.heading_deg * deg;
-      cond.wave_length_m = o->req.lambda_over_L * c.hull.Lpp_m;
-      calm.speed_mps = o->req.Fr * std::sqrt(c.environment.g_m_s2 * c.hull.Lpp_m);
+      cond.wave_length_m = rec.constants.wave_length_m;
+      calm.speed_mps = rec.constants.calm_speed_mps;
     }
     if (!o->csv.empty())
       write_file_atomically(
@@ -131,7 +131,7 @@ void add_run_command(CLI::App& app) {
       max_dev = std::max(max_dev, std::abs(tr(i, Channel::heading_dev)));
       if (tr(i, Channel::t) >= 0.7 * tr(n - 1, Channel::t)) u_mean += tr(i, Channel::u_wave), ++settled;
     }
-    const double c_wave = std::sqrt(c.environment.g_m_s2 * cond.wave_length_m / (2 * std::numbers::pi));
+    const double c_wave = RegularWave{0.0, cond.wave_length_m, c.environment.g_m_s2, c.environment.rho_kg_m3, 1.0}.celerity();
     std::cout << "status " << to_string(r.status) << (r.message.empty() ? "" : " (" + r.message + ")")
               << ", " << r.steps << " steps of " << std::setprecision(4) << r.dt_s << " s\n"
               << "initial speed " << calm.speed_mps << " m/s, wave celerity " << c_wave << " m/s\n"

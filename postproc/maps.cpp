@@ -119,7 +119,7 @@ std::vector<std::string> cell_row(const Cell& c) {
           exact_text(c.Fr),
           exact_text(c.H_over_lambda),
           exact_text(c.lambda_over_L),
-          c.status,
+          sweep::status_text(c.status),
           c.surf,
           c.broach,
           c.broach_side,
@@ -151,7 +151,7 @@ std::string Plane::fixed_text() const {
 }
 
 std::string regime(const Cell& c, LabelKind kind) {
-  if (!c.labelled) return c.status == "pending" || c.status.empty() ? "pending" : "unlabelled";
+  if (!c.labelled) return c.status ? "unlabelled" : "pending";
   return kind == LabelKind::surf ? c.surf : c.broach;
 }
 

@@ -33,7 +33,7 @@ classify::Trace trace_from_run(const sweep::RunRecord& run,
         "run " + run.job_id, "its trace has " + std::to_string(nc) + " columns, the store lists " +
                                  std::to_string(channel_names.size()) + " channels");
   classify::Trace tr;
-  tr.status = run.status;
+  tr.status = sweep::status_text(run.status);
   const auto fill = [&](std::vector<double>& v, long c) {
     v.resize(run.rows);
     for (std::size_t i = 0; i < run.rows; ++i)
@@ -112,21 +112,24 @@ SweepOutcomes classify_store(const fs::path& store, const classify::ClassifyPara
   out.file = store;
   const sweep::StoreContents contents = sweep::read_store(store, false);
   out.header = contents.header;
-  out.constants = case_constants(contents.header.case_text, store.string() + " /spec/case");
   const std::map<std::string, sweep::RunLocation> runs = sweep::discover_runs(store);
   const auto on_grid = on_grid_of(contents.header);
   for (std::size_t i = 0; i < contents.summary.size(); ++i) {
     const sweep::RunRecord& meta = contents.summary[i];
     Cell cell = cell_of(meta, i);
     cell.on_grid = on_grid(meta);
-    const classify::ClassifyParams p =
-        run_params(thresholds, out.constants, meta.point.Fr, meta.point.lambda_over_L, meta.point.heading_deg);
-    cell.celerity_mps = p.celerity_mps;
-    cell.calm_speed_mps = p.calm_speed_mps;
     const auto it = runs.find(meta.job_id);
-    if (meta.status == "pending" || it == runs.end()) {
-      cell.note = meta.status == "pending" ? "pending" : "no run found for this row";
+    if (!meta.status || it == runs.end()) {
+      cell.note = !meta.status ? "pending" : "no run found for this row";
     } else {
+      // A run stored before runs carried their constants takes them from the stored case.
+      const sweep::RunConstants& stored = it->second.meta.constants;
+      const classify::ClassifyParams p = run_params(
+          thresholds,
+          stored.known() ? stored : constants_from_case(contents.header.case_text, meta.point, store.string() + " /spec/case"),
+          meta.point.heading_deg);
+      cell.celerity_mps = p.celerity_mps;
+      cell.calm_speed_mps = p.calm_speed_mps;
       try {
         const sweep::RunRecord run = sweep::read_run(it->second);
         const classify::Trace trace = trace_from_run(run, contents.channel_names);
@@ -147,7 +150,6 @@ SweepOutcomes load_outcomes(const fs::path& store, const classify::ClassifyParam
   out.file = store;
   const sweep::StoreContents contents = sweep::read_store(store, false);
   out.header = contents.header;
-  out.constants = case_constants(contents.header.case_text, store.string() + " /spec/case");
   out.from_store = true;
   const sweep::OutcomeColumns& c = *columns;
   if (c.size() != contents.summary.size()) return classify_store(store, thresholds);
@@ -160,7 +162,7 @@ SweepOutcomes load_outcomes(const fs::path& store, const classify::ClassifyParam
     cell.labelled = !cell.surf.empty() && !cell.broach.empty();
     // A run finished after the labels were written (they would be gone after a resume, but
     // be safe): classify everything afresh rather than mix.
-    if (!cell.labelled && cell.status != "pending" && c.classify_message[i].empty())
+    if (!cell.labelled && cell.status && c.classify_message[i].empty())
       return classify_store(store, thresholds);
     cell.broach_side = c.broach_side[i];
     cell.note = c.classify_message[i];

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,7 @@ struct Cell {
   std::size_t row = 0;  ///< position in the store's summary
   std::string job_id, variant;
   double Fr = 0, H_over_lambda = 0, lambda_over_L = 0, heading_deg = 0;
-  std::string status;  ///< the run's status (pending, completed, capsized, diverged, failed)
+  std::optional<RunStatus> status;  ///< the run's status; nullopt: pending (sweep::status_text)
   bool on_grid = true;  ///< a grid point of the spec; false for a refinement run (refine.hpp)
   bool labelled = false;
   std::string surf, broach, broach_side;  ///< label names (classify), "" when unlabelled
@@ -38,7 +39,6 @@ struct Cell {
 struct SweepOutcomes {
   std::filesystem::path file;
   sweep::StoreHeader header;
-  CaseConstants constants;
   std::vector<Cell> cells;
   bool from_store = false;  ///< labels read from the summary (else classified in memory)
 };

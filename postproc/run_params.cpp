@@ -1,54 +1,35 @@
 #include "postproc/run_params.hpp"
 
 #include <cmath>
-#include <nlohmann/json.hpp>
 
 #include "solver/case.hpp"
-#include "solver/control/autopilot.hpp"
+#include "solver/force_sections.hpp"
 #include "solver/input_error.hpp"
+#include "solver/json_reader.hpp"
+#include "solver/waves/regular_wave.hpp"
 
 namespace broach::postproc {
 
-CaseConstants case_constants(const std::string& case_text, const std::string& source) {
-  CaseConstants c;
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(case_text);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(source, std::string("the stored case is not JSON: ") + e.what());
-  }
+sweep::RunConstants constants_from_case(const std::string& case_text, const sweep::RunPoint& point,
+                                        const std::string& source) {
+  const nlohmann::json j = parse_json_text(case_text, source);
   InputIssues issues;
-  const auto number = [&](const char* pointer, double fallback, bool required) {
-    const nlohmann::json::json_pointer p(pointer);
-    if (!j.contains(p)) {
-      if (required) issues.add(source + " " + pointer, "missing");
-      return fallback;
-    }
-    if (!j.at(p).is_number()) {
-      issues.add(source + " " + pointer, "expected a number");
-      return fallback;
-    }
-    return j.at(p).get<double>();
-  };
-  c.Lpp_m = number("/hull/Lpp_m", 0.0, true);
-  // The case's own defaults where a key is absent (solver/case.hpp, solver/control/autopilot.hpp).
-  c.g_m_s2 = number("/environment/g_m_s2", Environment{}.g_m_s2, false);
-  c.nozzle_max_deg = number("/autopilot/max_deflection_deg", kTable4MaxDeflectionDeg, false);
-  if (issues.empty() && !(c.Lpp_m > 0)) issues.add(source + " /hull/Lpp_m", "must be > 0");
-  if (issues.empty() && !(c.g_m_s2 > 0)) issues.add(source + " /environment/g_m_s2", "must be > 0");
-  if (issues.empty() && !(c.nozzle_max_deg > 0 && c.nozzle_max_deg <= 90))
-    issues.add(source + " /autopilot/max_deflection_deg", "must be in (0, 90]");
-  issues.throw_if_any();
-  return c;
-}
-
-double wave_celerity_mps(double lambda_over_L, const CaseConstants& c) {
-  constexpr double two_pi = 2.0 * classify::kPi;
-  return std::sqrt(c.g_m_s2 * lambda_over_L * c.Lpp_m / two_pi);
-}
-
-double calm_speed_mps(double Fr, const CaseConstants& c) {
-  return Fr * std::sqrt(c.g_m_s2 * c.Lpp_m);
+  const Case c = parse_case(j, issues);
+  try {
+    issues.throw_if_any();
+  } catch (const InputError& e) {
+    InputIssues named;
+    for (const auto& i : e.issues()) named.add(source + " " + i.where, i.message);
+    named.throw_if_any();
+  }
+  sweep::RunConstants k;
+  k.Lpp_m = c.hull.Lpp_m;
+  k.g_m_s2 = c.environment.g_m_s2;
+  k.wave_length_m = point.lambda_over_L * c.hull.Lpp_m;
+  k.celerity_mps = RegularWave{0.0, k.wave_length_m, k.g_m_s2, c.environment.rho_kg_m3, 1.0}.celerity();
+  k.calm_speed_mps = point.Fr * std::sqrt(k.g_m_s2 * k.Lpp_m);
+  k.max_deflection_rad = force_models_of(c).autopilot.max_deflection_rad;
+  return k;
 }
 
 double celerity_froude(double lambda_over_L) {
@@ -57,15 +38,14 @@ double celerity_froude(double lambda_over_L) {
 
 double celerity_lambda_over_L(double Fr) { return 2.0 * classify::kPi * Fr * Fr; }
 
-classify::ClassifyParams run_params(const classify::ClassifyParams& thresholds,
-                                    const CaseConstants& c, double Fr, double lambda_over_L,
+classify::ClassifyParams run_params(const classify::ClassifyParams& thresholds, const sweep::RunConstants& k,
                                     double heading_deg) {
   classify::ClassifyParams p = thresholds;
-  p.celerity_mps = wave_celerity_mps(lambda_over_L, c);
-  p.calm_speed_mps = calm_speed_mps(Fr, c);
+  p.celerity_mps = k.celerity_mps;
+  p.calm_speed_mps = k.calm_speed_mps;
   p.heading_setpoint_rad = classify::deg_to_rad(heading_deg);
-  p.nozzle_max_rad = classify::deg_to_rad(c.nozzle_max_deg);
-  p.wavelength_m = lambda_over_L * c.Lpp_m;
+  p.nozzle_max_rad = k.max_deflection_rad;
+  p.wavelength_m = k.wave_length_m;
   return p;
 }
 

@@ -154,12 +154,26 @@ RunRecord record_of(const Job& j) {
   return r;
 }
 
+/// What the classifier needs of a run at `p` on `craft`: the solver's own numbers (the
+/// wave of free_sailing_conditions, the start speed of calm_water_equilibrium).
+RunConstants run_constants(const Craft& craft, const RunPoint& p) {
+  RunConstants k;
+  k.Lpp_m = craft.Lpp_m;
+  k.g_m_s2 = craft.g_m_s2;
+  k.wave_length_m = p.lambda_over_L * craft.Lpp_m;
+  k.celerity_mps = RegularWave{0.0, k.wave_length_m, craft.g_m_s2, craft.rho_kg_m3, 1.0}.celerity();
+  k.calm_speed_mps = craft.froude_to_speed(p.Fr);
+  k.max_deflection_rad = craft.autopilot.max_deflection_rad;
+  return k;
+}
+
 /// One job, start to end; never throws (a solver exception is the run's "failed" status).
 RunRecord run_job(const Job& j, const std::map<std::string, VariantModels>& models, const RunSettings& settings) {
   RunRecord r = record_of(j);
   const auto t0 = std::chrono::steady_clock::now();
-  r.status = "failed";
+  r.status = RunStatus::failed;
   const VariantModels& vm = models.at(j.point.variant);
+  if (vm.built) r.constants = run_constants(vm.built->craft, j.point);
   if (!vm.built) {
     r.message = "variant " + j.point.variant + " could not be built: " + vm.error;
   } else if (auto e = vm.calm_error.find(j.point.Fr); e != vm.calm_error.end()) {
@@ -170,7 +184,7 @@ RunRecord run_job(const Job& j, const std::map<std::string, VariantModels>& mode
       const RunConditions c = free_sailing_conditions(craft, vm.calm.at(j.point.Fr), j.point.H_over_lambda, j.point.lambda_over_L,
                                                       j.point.heading_deg * kPi / 180.0);
       RunResult res = simulate(craft, c, settings);
-      r.status = std::string(to_string(res.status));
+      r.status = res.status;
       r.message = res.message;
       r.end_time_s = res.end_time_s;
       r.dt_s = res.dt_s;
@@ -185,7 +199,7 @@ RunRecord run_job(const Job& j, const std::map<std::string, VariantModels>& mode
       }
       r.forces = std::move(res.trace.forces);
     } catch (const std::exception& e) {
-      r.status = "failed";
+      r.status = RunStatus::failed;
       r.message = std::string("solver error: ") + e.what();
     }
   }
@@ -403,7 +417,7 @@ SweepReport run_sweep(const SweepOptions& opt) {
         last_index = std::chrono::steady_clock::now();
         index_dirty = false;
       }
-      progress.finished(r.status);
+      progress.finished(status_text(r.status));
     } catch (const StoreError& e) {
       store_failed.store(true);
       store_error = e.what();
@@ -416,7 +430,7 @@ SweepReport run_sweep(const SweepOptions& opt) {
   rep.stop_signal = g_stop.load();
 
   for (const auto& j : scope)
-    if (auto it = runs.find(j.id); it != runs.end()) ++rep.counts[it->second.meta.status];
+    if (auto it = runs.find(j.id); it != runs.end()) ++rep.counts[status_text(it->second.meta.status)];
 
   if (store_failed.load()) {
     try {

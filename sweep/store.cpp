@@ -23,6 +23,24 @@ namespace {
 
 // ---- run groups -----------------------------------------------------------------------
 
+// The run's constants, by their attribute names (SI, the unit in the name).
+struct ConstantAttr {
+  const char* name;
+  double RunConstants::*field;
+};
+constexpr ConstantAttr kConstantAttrs[] = {{"Lpp_m", &RunConstants::Lpp_m},
+                                           {"g_m_s2", &RunConstants::g_m_s2},
+                                           {"wave_length_m", &RunConstants::wave_length_m},
+                                           {"celerity_mps", &RunConstants::celerity_mps},
+                                           {"calm_speed_mps", &RunConstants::calm_speed_mps},
+                                           {"max_deflection_rad", &RunConstants::max_deflection_rad}};
+
+std::optional<RunStatus> status_of(hid_t where, const std::string& text) {
+  if (text == "pending") return std::nullopt;
+  if (const auto s = parse_run_status(text)) return s;
+  bad_layout(where, "unknown run status \"" + text + "\"");
+}
+
 void write_run_attrs(hid_t g, const RunRecord& r) {
   attr_int(g, "job_index", static_cast<long long>(r.job_index));
   attr_string(g, "job_id", r.job_id);
@@ -31,8 +49,10 @@ void write_run_attrs(hid_t g, const RunRecord& r) {
   attr_double(g, "H_over_lambda", r.point.H_over_lambda);
   attr_double(g, "lambda_over_L", r.point.lambda_over_L);
   attr_double(g, "heading_deg", r.point.heading_deg);
-  attr_string(g, "status", r.status);
+  attr_string(g, "status", status_text(r.status));
   attr_string(g, "message", r.message);
+  if (r.constants.known())
+    for (const auto& c : kConstantAttrs) attr_double(g, c.name, r.constants.*c.field);
   attr_double(g, "end_time_s", r.end_time_s);
   attr_double(g, "dt_s", r.dt_s);
   attr_int(g, "steps", r.steps);
@@ -48,8 +68,9 @@ RunRecord read_run_attrs(hid_t g) {
   r.point.H_over_lambda = get_attr_double(g, "H_over_lambda");
   r.point.lambda_over_L = get_attr_double(g, "lambda_over_L");
   r.point.heading_deg = get_attr_double(g, "heading_deg");
-  r.status = get_attr_string(g, "status").value_or("");
+  r.status = status_of(g, get_attr_string(g, "status").value_or(""));
   r.message = get_attr_string(g, "message").value_or("");
+  for (const auto& c : kConstantAttrs) r.constants.*c.field = get_attr_double(g, c.name, std::nan(""));
   r.end_time_s = get_attr_double(g, "end_time_s");
   r.dt_s = get_attr_double(g, "dt_s");
   r.steps = get_attr_int(g, "steps");
@@ -186,6 +207,10 @@ void quiet_hdf5() {
     H5dont_atexit();
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   });
+}
+
+std::string status_text(const std::optional<RunStatus>& s) {
+  return s ? std::string(to_string(*s)) : std::string("pending");
 }
 
 std::string utc_now() {
@@ -373,7 +398,7 @@ void write_store(const fs::path& out, const StoreHeader& h, const std::vector<Jo
           steps.push_back(-1);
         } else {
           const RunRecord& m = it->second.meta;
-          status.push_back(m.status);
+          status.push_back(status_text(m.status));
           message.push_back(m.message);
           end_time.push_back(m.end_time_s);
           dt.push_back(m.dt_s);
@@ -454,7 +479,7 @@ StoreContents read_store(const fs::path& out, bool read_traces) {
     r.point.H_over_lambda = H[i];
     r.point.lambda_over_L = L[i];
     r.point.heading_deg = heading[i];
-    r.status = status[i];
+    r.status = status_of(s, status[i]);
     r.end_time_s = end_time[i];
     r.dt_s = dt[i];
     r.steps = steps[i];

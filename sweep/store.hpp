@@ -8,6 +8,7 @@
 // a sweep OUT.h5 is an index (spec, provenance, summary, an external link per finished run
 // into the parts); at the end it is compacted into one self-contained file and the parts
 // are removed.
+#include <cmath>
 #include <cstddef>
 #include <filesystem>
 #include <map>
@@ -16,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/simulation.hpp"
 #include "sweep/spec.hpp"
 
 namespace broach::sweep {
@@ -34,13 +36,31 @@ class StoreError : public std::runtime_error {
   bool disk_full_;
 };
 
+/// What the classifier and the maps need of one run, as the solver that ran it had them
+/// (SI; NaN where the craft could not be built): stored with the run, so nothing after the
+/// sweep reads the case again. A store written before they were stored has none (NaN).
+struct RunConstants {
+  double Lpp_m = std::nan("");
+  double g_m_s2 = std::nan("");
+  double wave_length_m = std::nan("");       ///< λ = (λ/L) Lpp
+  double celerity_mps = std::nan("");        ///< c = sqrt(g λ / 2π), the incident wave's
+  double calm_speed_mps = std::nan("");      ///< U0 = Fr sqrt(g Lpp), the run's start
+  double max_deflection_rad = std::nan("");  ///< δmax of the autopilot (Table 4: 23°)
+  bool known() const { return std::isfinite(Lpp_m); }
+};
+
+/// A run's status as the store writes it: "pending" for a job without a run, else
+/// to_string(RunStatus).
+std::string status_text(const std::optional<RunStatus>& s);
+
 /// One run: its job, how it ended and its trace (rows x channels, row-major, SI).
 struct RunRecord {
   std::size_t job_index = 0;
   std::string job_id;
   RunPoint point;
-  std::string status = "pending";  ///< pending, completed, capsized, diverged, failed
+  std::optional<RunStatus> status;  ///< nullopt: pending (no run yet)
   std::string message;
+  RunConstants constants;
   double end_time_s = 0, dt_s = 0;
   long long steps = 0;
   double wall_s = 0;  ///< not part of the results (kept on the run group only)

@@ -4,25 +4,36 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "postproc/maps.hpp"
 #include "postproc/run_params.hpp"
+#include "solver/input_error.hpp"
 
 namespace broach::postproc {
 namespace {
+
+nlohmann::json knrm_json() {
+  std::ifstream in(BROACH_SOURCE_DIR "/cases/knrm-concept2/case.json");
+  return nlohmann::json::parse(in);
+}
 
 TEST(CelerityLine, FroudeOfCalmSpeedEqualToCelerityIsSqrtOfLambdaOverLOverTwoPi) {
   const double two_pi = 2 * std::acos(-1.0);
   EXPECT_NEAR(celerity_froude(1.0), 0.398942280401433, 1e-14);  // 1/sqrt(2π)
   EXPECT_NEAR(celerity_froude(1.2), 0.437019372236831, 1e-14);  // Figure 12 and 16: λ/L = 1.2
   EXPECT_NEAR(celerity_froude(2.0), 0.564189583547756, 1e-14);  // 1/sqrt(π)
-  for (double Lpp : {18.5, 100.0})
-    for (double g : {9.81, 9.80665})
-      for (double L : {1.0, 1.2, 1.6, 2.0}) {
-        const CaseConstants k{Lpp, g, 23};
-        EXPECT_NEAR(calm_speed_mps(celerity_froude(L), k), wave_celerity_mps(L, k), 1e-12);
-        EXPECT_NEAR(wave_celerity_mps(L, k), std::sqrt(g * L * Lpp / two_pi), 1e-12);
-      }
+  for (double g : {9.81, 9.80665})
+    for (double L : {1.0, 1.2, 1.6, 2.0}) {
+      nlohmann::json c = knrm_json();
+      c["environment"]["g_m_s2"] = g;
+      const double Lpp = c["hull"]["Lpp_m"].get<double>();
+      const sweep::RunConstants k = constants_from_case(c.dump(), {"bare", celerity_froude(L), 0.06, L, 0});
+      EXPECT_NEAR(k.calm_speed_mps, k.celerity_mps, 1e-12);
+      EXPECT_NEAR(k.celerity_mps, std::sqrt(g * L * Lpp / two_pi), 1e-12);
+      EXPECT_EQ(k.wave_length_m, L * Lpp);
+    }
 }
 
 TEST(CelerityLine, OnALambdaPlaneItFollowsTheFormulaAndOnASteepnessPlaneItIsConstant) {
@@ -46,17 +57,23 @@ TEST(CelerityLine, OnALambdaPlaneItFollowsTheFormulaAndOnASteepnessPlaneItIsCons
   EXPECT_DOUBLE_EQ(hFr[1], celerity_froude(1.2));
 }
 
-TEST(CelerityLine, CaseConstantsComeFromTheStoredCaseText) {
-  const auto k = case_constants(R"({"hull": {"Lpp_m": 18.5}, "environment": {"g_m_s2": 9.8},
-                                    "autopilot": {"max_deflection_deg": 25}})");
-  EXPECT_DOUBLE_EQ(k.Lpp_m, 18.5);
-  EXPECT_DOUBLE_EQ(k.g_m_s2, 9.8);
-  EXPECT_DOUBLE_EQ(k.nozzle_max_deg, 25);
-  const auto d = case_constants(R"({"hull": {"Lpp_m": 10}})");
-  EXPECT_DOUBLE_EQ(d.g_m_s2, 9.81);
-  EXPECT_DOUBLE_EQ(d.nozzle_max_deg, 23);  // Table 4
-  EXPECT_THROW(case_constants(R"({"hull": {}})"), InputError);
-  EXPECT_THROW(case_constants("not json"), InputError);
+// A store written before runs carried their constants: they come from the stored case,
+// read as the solver reads it (g required, δmax 23° of Table 4 by default).
+TEST(CelerityLine, RunsStoredWithoutConstantsTakeThemFromTheStoredCase) {
+  nlohmann::json c = knrm_json();
+  c["environment"]["g_m_s2"] = 9.8;
+  c["autopilot"]["max_deflection_deg"] = 25;
+  const sweep::RunPoint at{"bare", 0.4, 0.06, 1.2, 20};
+  const sweep::RunConstants k = constants_from_case(c.dump(), at);
+  EXPECT_EQ(k.Lpp_m, c["hull"]["Lpp_m"].get<double>());
+  EXPECT_EQ(k.g_m_s2, 9.8);
+  EXPECT_DOUBLE_EQ(k.max_deflection_rad, 25 * classify::kPi / 180);
+  c.erase("autopilot");
+  const sweep::RunConstants d = constants_from_case(c.dump(), at);
+  EXPECT_DOUBLE_EQ(d.max_deflection_rad, 23 * classify::kPi / 180);  // Table 4
+  c["environment"].erase("g_m_s2");
+  EXPECT_THROW(constants_from_case(c.dump(), at), InputError);
+  EXPECT_THROW(constants_from_case("not json", at), InputError);
 }
 
 }  // namespace

@@ -58,7 +58,7 @@ TEST(ClassifyStore, SyntheticStoreGetsTheLabelsItsTracesWereBuiltFor) {
   }
   EXPECT_FALSE(s.cells[8].labelled);
   EXPECT_EQ(s.cells[8].note, "pending");
-  // c and U0 from the stored case: Lpp 18.5 m, g 9.81 m/s².
+  // c and U0 as stored with each run: Lpp 18.5 m, g 9.81 m/s².
   const double c = std::sqrt(9.81 * 1.5 * 18.5 / (2 * std::acos(-1.0)));
   EXPECT_NEAR(s.cells[0].celerity_mps, c, 1e-12);
   EXPECT_NEAR(s.cells[0].calm_speed_mps, 0.2 * std::sqrt(9.81 * 18.5), 1e-12);
@@ -67,6 +67,29 @@ TEST(ClassifyStore, SyntheticStoreGetsTheLabelsItsTracesWereBuiltFor) {
   EXPECT_NEAR(s.cells[5].max_heading_dev_deg, 30.0, 1e-9);
   EXPECT_EQ(s.cells[5].broach_side, "starboard");
   EXPECT_TRUE(std::isfinite(s.cells[5].broach_time_s));
+}
+
+// A store whose runs carry no constants (written before runs stored them) is classified
+// with the constants of its stored case: the same cells, bit for bit.
+TEST(ClassifyStore, RunsWithoutStoredConstantsAreClassifiedWithThoseOfTheStoredCase) {
+  const auto dir = testing::scratch();
+  testing::write_synthetic_store(dir / "with.h5", one_of_each());
+  testing::write_synthetic_store(dir / "without.h5", one_of_each(), /*with_constants=*/false);
+  const SweepOutcomes a = classify_store(dir / "with.h5"), b = classify_store(dir / "without.h5");
+  ASSERT_EQ(a.cells.size(), b.cells.size());
+  ASSERT_FALSE(sweep::read_store(dir / "without.h5", false).summary.empty());
+  for (const auto& [id, run] : sweep::read_store(dir / "without.h5", false).runs) EXPECT_FALSE(run.constants.known()) << id;
+  for (std::size_t i = 0; i < a.cells.size(); ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_EQ(a.cells[i].surf, b.cells[i].surf);
+    EXPECT_EQ(a.cells[i].broach, b.cells[i].broach);
+    EXPECT_EQ(a.cells[i].note, b.cells[i].note);
+    EXPECT_TRUE(a.cells[i].celerity_mps == b.cells[i].celerity_mps ||
+                (std::isnan(a.cells[i].celerity_mps) && std::isnan(b.cells[i].celerity_mps)));
+    EXPECT_TRUE(a.cells[i].mean_speed_vs_calm_pct == b.cells[i].mean_speed_vs_calm_pct ||
+                (std::isnan(a.cells[i].mean_speed_vs_calm_pct) && std::isnan(b.cells[i].mean_speed_vs_calm_pct)));
+  }
+  EXPECT_TRUE(std::isnan(a.cells[8].celerity_mps));  // pending: no run, no constants
 }
 
 TEST(ClassifyStore, LabelsWrittenToTheSummaryReadBackAndTheStoreStaysReadable) {

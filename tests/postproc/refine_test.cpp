@@ -22,7 +22,7 @@ Cell labelled_cell(double L, double Fr, const Field& f) {
   c.H_over_lambda = 0.06;
   c.lambda_over_L = L;
   c.Fr = Fr;
-  c.status = "completed";
+  c.status = RunStatus::completed;
   std::tie(c.surf, c.broach) = f(L, Fr);
   c.labelled = true;
   return c;
@@ -120,7 +120,7 @@ TEST(BoundaryRefinement, AnUnlabelledRunInAnIntervalEndsItsBisection) {
   Cell failed = labelled_cell(1.5, 0.325, f);
   failed.labelled = false;
   failed.surf = failed.broach = "";
-  failed.status = "failed";
+  failed.status = RunStatus::failed;
   cells.push_back(failed);
   EXPECT_TRUE(refinement_points(cells, {.Fr = 0.005}).empty());
 }

@@ -60,20 +60,21 @@ struct SyntheticRun {
 };
 
 /// The trace of one run: 20 s at 0.1 s (201 samples), SI, the store's channel layout.
-inline sweep::RunRecord synthetic_record(const SyntheticRun& r, const CaseConstants& k,
+inline sweep::RunRecord synthetic_record(const SyntheticRun& r, const sweep::RunConstants& k,
                                          std::size_t index, const std::string& id) {
   sweep::RunRecord rec;
   rec.job_index = index;
   rec.job_id = id;
   rec.point = {r.variant, r.Fr, r.H_over_lambda, r.lambda_over_L, r.heading_deg};
-  rec.status = r.b.status;
+  rec.status = parse_run_status(r.b.status);
   rec.end_time_s = 20;
   rec.dt_s = 0.1;
   rec.steps = 200;
-  const double c = wave_celerity_mps(r.lambda_over_L, k);
-  const double lambda = r.lambda_over_L * k.Lpp_m;
+  rec.constants = k;
+  const double c = k.celerity_mps;
+  const double lambda = k.wave_length_m;
   const double set = r.heading_deg * std::acos(-1.0) / 180;
-  const double dmax = k.nozzle_max_deg * std::acos(-1.0) / 180;
+  const double dmax = k.max_deflection_rad;
   const double dev_end = r.b.max_dev_deg * std::acos(-1.0) / 180;
   rec.rows = 201;
   rec.channels = kChannels;
@@ -102,9 +103,11 @@ inline sweep::RunRecord synthetic_record(const SyntheticRun& r, const CaseConsta
   return rec;
 }
 
-/// Writes a compacted store of these runs at `out` (job order = the order given).
-inline void write_synthetic_store(const fs::path& out, const std::vector<SyntheticRun>& runs) {
-  const CaseConstants k = case_constants(case_text());
+/// Writes a compacted store of these runs at `out` (job order = the order given). Each run
+/// carries its constants (those of the KNRM case), or none when `with_constants` is false,
+/// as a store written before runs stored them.
+inline void write_synthetic_store(const fs::path& out, const std::vector<SyntheticRun>& runs,
+                                  bool with_constants = true) {
   sweep::StoreHeader h;
   h.spec_canonical = "{}";
   h.spec_key = "0000000000000000";
@@ -127,7 +130,9 @@ inline void write_synthetic_store(const fs::path& out, const std::vector<Synthet
     j.point = {runs[i].variant, runs[i].Fr, runs[i].H_over_lambda, runs[i].lambda_over_L, runs[i].heading_deg};
     jobs.push_back(j);
     if (runs[i].b.status == "pending") continue;
-    locs.emplace(j.id, sweep::write_part(parts, synthetic_record(runs[i], k, i, j.id)));
+    sweep::RunRecord rec = synthetic_record(runs[i], constants_from_case(case_text(), j.point), i, j.id);
+    if (!with_constants) rec.constants = {};
+    locs.emplace(j.id, sweep::write_part(parts, rec));
   }
   sweep::write_store(out, h, jobs, locs, /*embed=*/true);
   fs::remove_all(parts);

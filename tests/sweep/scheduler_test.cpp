@@ -46,12 +46,25 @@ TEST(SweepScheduler, OneAndTwoThreadsGiveBitwiseIdenticalResults) {
   EXPECT_EQ(c.runs.size(), 12u);
   EXPECT_FALSE(fs::exists(d / "j2.h5.parts")) << "parts must be gone after compaction";
   EXPECT_FALSE(fs::exists(d / "j2.h5.lock"));
-  for (const auto& row : c.summary) EXPECT_EQ(row.status, "completed") << row.message;
+  for (const auto& row : c.summary) EXPECT_EQ(row.status, RunStatus::completed) << row.message;
   for (const auto& [id, run] : c.runs) {
     EXPECT_EQ(run.channels, static_cast<std::size_t>(kChannels));
     EXPECT_GT(run.rows, 10u);
   }
   EXPECT_EQ(c.channel_names.front(), "t");
+  // Each run stores what the classifier needs, as the solver had it: Lpp and g of the
+  // case, λ = (λ/L) Lpp, c = sqrt(g λ / 2π), U0 = Fr sqrt(g Lpp), δmax of Table 4 (23°).
+  const nlohmann::json the_case = nlohmann::json::parse(c.header.case_text);
+  const double Lpp = the_case["hull"]["Lpp_m"].get<double>(), g = 9.81, pi = std::acos(-1.0);
+  for (const auto& [id, run] : c.runs) {
+    const RunConstants& k = run.constants;
+    EXPECT_EQ(k.Lpp_m, Lpp) << id;
+    EXPECT_EQ(k.g_m_s2, g) << id;
+    EXPECT_EQ(k.wave_length_m, run.point.lambda_over_L * Lpp) << id;
+    EXPECT_NEAR(k.celerity_mps, std::sqrt(g * k.wave_length_m / (2 * pi)), 1e-12) << id;
+    EXPECT_EQ(k.calm_speed_mps, run.point.Fr * std::sqrt(g * Lpp)) << id;
+    EXPECT_NEAR(k.max_deflection_rad, 23 * pi / 180, 1e-15) << id;
+  }
 }
 
 TEST(SweepScheduler, ResumeSkipsFinishedRunsAndAnExistingOutputNeedsResume) {
@@ -221,8 +234,8 @@ TEST(SweepScheduler, AFailedCalmWaterOrBuildIsRecordedAsAFailedRunWithItsReason)
   EXPECT_EQ(rep.ran, 8u);
   const auto c = read_store(d / "f.h5", false);
   for (const auto& row : c.summary) {
-    EXPECT_NE(row.status, "pending");
-    if (row.status == "failed") {
+    EXPECT_TRUE(row.status.has_value());
+    if (row.status == RunStatus::failed) {
       EXPECT_FALSE(row.message.empty());
     }
   }
@@ -269,7 +282,7 @@ TEST(SweepScheduler, PanelMethodResultsAndSectionsAreComputedOnceAndReused) {
   EXPECT_EQ(after, 3u);
   for (std::size_t k = 0; k < files.size(); ++k) EXPECT_EQ(fs::last_write_time(files[k]), written[k]) << files[k];
   expect_same_results(d / "a.h5", d / "b.h5");
-  for (const auto& [id, run] : read_store(d / "b.h5", true).runs) EXPECT_EQ(run.status, "completed") << id;
+  for (const auto& [id, run] : read_store(d / "b.h5", true).runs) EXPECT_EQ(run.status, RunStatus::completed) << id;
 }
 
 TEST(SweepLock, ASecondLockOnTheSameOutputIsRefusedWithThePid) {

@@ -21,7 +21,7 @@ fs::path one_run_store(const fs::path& dir) {
   RunRecord r;
   r.point = on_the_grid;
   r.job_id = kId;
-  r.status = "completed";
+  r.status = RunStatus::completed;
   r.end_time_s = 1;
   r.dt_s = 0.1;
   r.steps = 10;

@@ -118,7 +118,7 @@ TEST(SweepCli, SigkillAtRandomMomentsThenResumeEndsAsAnUninterruptedSweep) {
   std::set<std::string> ids;
   for (const auto& row : c.summary) {
     EXPECT_TRUE(ids.insert(row.job_id).second) << "duplicated " << row.job_id;
-    EXPECT_NE(row.status, "pending") << "missing " << row.job_id;
+    EXPECT_TRUE(row.status.has_value()) << "missing " << row.job_id;
   }
   EXPECT_EQ(c.runs.size(), 36u);
   expect_same_results(d / "clean.h5", out);
@@ -178,7 +178,7 @@ TEST(SweepCli, RefineAddsRunsWhereLabelsChangeAndAResumeWithoutItKeepsThem) {
   for (std::size_t i = 0; i < c.summary.size(); ++i) {
     EXPECT_EQ(grid.count(c.summary[i].point.Fr) > 0, i < 5) << i << ": grid first, then refinement";
     EXPECT_EQ(c.summary[i].job_index, i);
-    EXPECT_EQ(c.summary[i].status, "completed");
+    EXPECT_EQ(c.summary[i].status, RunStatus::completed);
   }
   for (std::size_t i = 5; i < c.summary.size(); ++i)
     EXPECT_NEAR(std::fmod(c.summary[i].point.Fr + 1e-9, 0.025), 0.0, 2e-9) << "a midpoint of the 0.05 grid";
