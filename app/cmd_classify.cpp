@@ -34,11 +34,11 @@ nlohmann::json number_or_null(double v) {
 
 nlohmann::json cell_json(const postproc::Cell& c) {
   nlohmann::json j;
-  j["variant"] = c.variant;
-  j["Fr"] = c.Fr;
-  j["H_over_lambda"] = c.H_over_lambda;
-  j["lambda_over_L"] = c.lambda_over_L;
-  j["heading_deg"] = c.heading_deg;
+  j["variant"] = c.point.variant;
+  j["Fr"] = c.point.Fr;
+  j["H_over_lambda"] = c.point.H_over_lambda;
+  j["lambda_over_L"] = c.point.lambda_over_L;
+  j["heading_deg"] = c.point.heading_deg;
   j["status"] = sweep::status_text(c.status);
   j["surf"] = c.labelled ? nlohmann::json(c.surf) : nlohmann::json(nullptr);
   j["broach"] = c.labelled ? nlohmann::json(c.broach) : nlohmann::json(nullptr);
@@ -86,9 +86,9 @@ void classify_store_file(const std::string& file, const classify::ClassifyParams
             << "\n";
   for (const auto& c : s.cells) {
     labelled += c.labelled ? 1 : 0;
-    std::cout << std::left << std::setw(12) << c.variant << std::right << std::setw(8)
-              << exact_text(c.heading_deg) << std::setw(8) << exact_text(c.Fr) << std::setw(7)
-              << exact_text(c.H_over_lambda) << std::setw(7) << exact_text(c.lambda_over_L)
+    std::cout << std::left << std::setw(12) << c.point.variant << std::right << std::setw(8)
+              << exact_text(c.point.heading_deg) << std::setw(8) << exact_text(c.point.Fr) << std::setw(7)
+              << exact_text(c.point.H_over_lambda) << std::setw(7) << exact_text(c.point.lambda_over_L)
               << "  " << std::left << std::setw(10) << sweep::status_text(c.status) << std::setw(14)
               << (c.labelled ? c.surf : "-") << std::setw(9) << (c.labelled ? c.broach : "-")
               << std::right << std::setw(9) << fixed(c.max_heading_dev_deg, 1) << std::setw(9)

@@ -169,7 +169,7 @@ void add_maps_command(CLI::App& app) {
       if (!c.labelled) continue;
       ++labelled;
       ++surf[c.surf];
-      if (c.heading_deg != 0) ++broach[c.broach];
+      if (c.point.heading_deg != 0) ++broach[c.broach];
     }
     std::cout << o->store << ": " << s.cells.size() << " runs, " << labelled << " labelled ("
               << (s.from_store ? "labels from the store" : "classified now, in memory")

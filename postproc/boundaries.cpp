@@ -20,11 +20,11 @@ const char* name(LineAxis axis) {
 double coordinate(const Cell& c, LineAxis axis) {
   switch (axis) {
     case LineAxis::Fr:
-      return c.Fr;
+      return c.point.Fr;
     case LineAxis::H_over_lambda:
-      return c.H_over_lambda;
+      return c.point.H_over_lambda;
     case LineAxis::lambda_over_L:
-      return c.lambda_over_L;
+      return c.point.lambda_over_L;
   }
   return kNaN;
 }
@@ -102,9 +102,9 @@ Boundary between(LabelKind kind, const LinePoint& a, const LinePoint& b, double 
 double celerity_on(const GridLine& g) {
   switch (g.along) {
     case LineAxis::Fr:
-      return celerity_froude(g.lambda_over_L);
+      return celerity_froude(g.fixed.lambda_over_L);
     case LineAxis::lambda_over_L:
-      return celerity_lambda_over_L(g.Fr);
+      return celerity_lambda_over_L(g.fixed.Fr);
     case LineAxis::H_over_lambda:
       return kNaN;
   }
@@ -131,17 +131,17 @@ std::vector<GridLine> grid_lines(const std::vector<Cell>& cells, const BoundaryT
   const auto fixed = [along](LineAxis a, double v) { return a == along ? 0.0 : v; };
   std::map<Key, GridLine> lines;
   for (const Cell& c : cells) {
-    const Key k{c.variant, c.heading_deg, fixed(LineAxis::Fr, c.Fr), fixed(LineAxis::H_over_lambda, c.H_over_lambda),
-                fixed(LineAxis::lambda_over_L, c.lambda_over_L)};
+    const sweep::RunPoint& p = c.point;
+    const Key k{p.variant, p.heading_deg, fixed(LineAxis::Fr, p.Fr), fixed(LineAxis::H_over_lambda, p.H_over_lambda),
+                fixed(LineAxis::lambda_over_L, p.lambda_over_L)};
     auto [it, fresh] = lines.try_emplace(k);
     if (fresh) {
       GridLine& g = it->second;
       g.along = along;
-      g.variant = c.variant;
-      g.heading_deg = c.heading_deg;
-      g.Fr = along == LineAxis::Fr ? kNaN : c.Fr;
-      g.H_over_lambda = along == LineAxis::H_over_lambda ? kNaN : c.H_over_lambda;
-      g.lambda_over_L = along == LineAxis::lambda_over_L ? kNaN : c.lambda_over_L;
+      g.fixed = c.point;
+      (along == LineAxis::Fr              ? g.fixed.Fr
+       : along == LineAxis::H_over_lambda ? g.fixed.H_over_lambda
+                                          : g.fixed.lambda_over_L) = kNaN;
     }
     if (!c.labelled) continue;
     it->second.points.push_back({coordinate(c, along), c.surf, c.broach, c.mean_speed_vs_celerity_pct,

@@ -66,9 +66,8 @@ std::vector<Boundary> line_boundaries(LabelKind kind, std::vector<LinePoint> poi
 /// A line of the grid and its boundaries.
 struct GridLine {
   LineAxis along = LineAxis::Fr;
-  std::string variant;
   /// The values held fixed; the one of `along` is NaN.
-  double heading_deg = 0, Fr = kNaN, H_over_lambda = 0, lambda_over_L = 0;
+  sweep::RunPoint fixed;
   std::vector<LinePoint> points;         ///< labelled points, by x
   std::string first_surf, first_broach;  ///< the label at the lowest labelled x
   std::vector<Boundary> boundaries;      ///< surf ones, then broach ones, each by x

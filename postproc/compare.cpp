@@ -17,14 +17,14 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string point_key(const Cell& c) {
-  return exact_text(c.Fr) + "|" + exact_text(c.H_over_lambda) + "|" + exact_text(c.lambda_over_L) + "|" +
-         exact_text(c.heading_deg);
+  return exact_text(c.point.Fr) + "|" + exact_text(c.point.H_over_lambda) + "|" + exact_text(c.point.lambda_over_L) + "|" +
+         exact_text(c.point.heading_deg);
 }
 
 std::vector<std::string> variants_of(const SweepOutcomes& s) {
   std::vector<std::string> v;
   for (const Cell& c : s.cells)
-    if (std::find(v.begin(), v.end(), c.variant) == v.end()) v.push_back(c.variant);
+    if (std::find(v.begin(), v.end(), c.point.variant) == v.end()) v.push_back(c.point.variant);
   return v;
 }
 
@@ -43,7 +43,7 @@ std::map<std::string, std::size_t> index_by_point(const SweepOutcomes& s,
                                                   const std::string& variant) {
   std::map<std::string, std::size_t> m;
   for (std::size_t i = 0; i < s.cells.size(); ++i)
-    if (s.cells[i].variant == variant) m.emplace(point_key(s.cells[i]), i);
+    if (s.cells[i].point.variant == variant) m.emplace(point_key(s.cells[i]), i);
   return m;
 }
 
@@ -72,11 +72,11 @@ void check_same_grid(const SweepOutcomes& a, const SweepOutcomes& b) {
   const auto axes = [](const SweepOutcomes& s, const std::string& v) {
     std::array<std::set<double>, 4> ax;
     for (const Cell& c : s.cells) {
-      if (c.variant != v) continue;
-      ax[0].insert(c.Fr);
-      ax[1].insert(c.H_over_lambda);
-      ax[2].insert(c.lambda_over_L);
-      ax[3].insert(c.heading_deg);
+      if (c.point.variant != v) continue;
+      ax[0].insert(c.point.Fr);
+      ax[1].insert(c.point.H_over_lambda);
+      ax[2].insert(c.point.lambda_over_L);
+      ax[3].insert(c.point.heading_deg);
     }
     return ax;
   };
@@ -117,7 +117,7 @@ CompareResult compare_sweeps(const SweepOutcomes& a, const SweepOutcomes& b,
     const auto ib = index_by_point(b, vb);
     for (std::size_t i = 0; i < a.cells.size(); ++i) {
       const Cell& ca = a.cells[i];
-      if (ca.variant != va) continue;
+      if (ca.point.variant != va) continue;
       const auto it = ib.find(point_key(ca));
       if (it == ib.end()) continue;
       const Cell& cb = b.cells[it->second];
@@ -130,12 +130,12 @@ CompareResult compare_sweeps(const SweepOutcomes& a, const SweepOutcomes& b,
     const auto la = grid_lines(a.cells, t), lb = grid_lines(b.cells, t);
     std::map<std::string, const GridLine*> lines_b;
     const auto line_key = [](const GridLine& g) {
-      return exact_text(g.heading_deg) + "|" + exact_text(g.H_over_lambda) + "|" + exact_text(g.lambda_over_L);
+      return exact_text(g.fixed.heading_deg) + "|" + exact_text(g.fixed.H_over_lambda) + "|" + exact_text(g.fixed.lambda_over_L);
     };
     for (const auto& g : lb)
-      if (g.variant == vb) lines_b[line_key(g)] = &g;
+      if (g.fixed.variant == vb) lines_b[line_key(g)] = &g;
     for (const auto& ga : la) {
-      if (ga.variant != va) continue;
+      if (ga.fixed.variant != va) continue;
       const auto it = lines_b.find(line_key(ga));
       if (it == lines_b.end()) continue;
       const GridLine& gb = *it->second;
@@ -156,9 +156,9 @@ CompareResult compare_sweeps(const SweepOutcomes& a, const SweepOutcomes& b,
           BoundaryShift sh;
           sh.variant_a = va;
           sh.variant_b = vb;
-          sh.heading_deg = ga.heading_deg;
-          sh.H_over_lambda = ga.H_over_lambda;
-          sh.lambda_over_L = ga.lambda_over_L;
+          sh.heading_deg = ga.fixed.heading_deg;
+          sh.H_over_lambda = ga.fixed.H_over_lambda;
+          sh.lambda_over_L = ga.fixed.lambda_over_L;
           sh.kind = any.kind;
           sh.from = any.from;
           sh.to = any.to;
@@ -238,12 +238,12 @@ CompareResult write_compare(const SweepOutcomes& a, const SweepOutcomes& b, cons
                           : p.broach_changed                 ? "broach"
                                                              : "";
     return std::vector<std::string>{
-        x.variant,
-        y.variant,
-        exact_text(x.heading_deg),
-        exact_text(x.Fr),
-        exact_text(x.H_over_lambda),
-        exact_text(x.lambda_over_L),
+        x.point.variant,
+        y.point.variant,
+        exact_text(x.point.heading_deg),
+        exact_text(x.point.Fr),
+        exact_text(x.point.H_over_lambda),
+        exact_text(x.point.lambda_over_L),
         regime(x, LabelKind::surf),
         regime(y, LabelKind::surf),
         regime(x, LabelKind::broach),
@@ -302,10 +302,10 @@ CompareResult write_compare(const SweepOutcomes& a, const SweepOutcomes& b, cons
         const auto it = pair_of_a.find(i);
         if (it == pair_of_a.end()) continue;
         const Cell& ca = a.cells[i];
-        variant_b = b.cells[it->second->b].variant;
+        variant_b = b.cells[it->second->b].point.variant;
         auto row = pair_row(*it->second);
         row.insert(row.begin() + 6,
-                   exact_text(p.axis == PlaneAxis::lambda_over_L ? ca.lambda_over_L : ca.H_over_lambda));
+                   exact_text(p.axis == PlaneAxis::lambda_over_L ? ca.point.lambda_over_L : ca.point.H_over_lambda));
         row.push_back(it->second->surf_changed ? "1" : "0");
         row.push_back(it->second->broach_changed ? "1" : "0");
         rows.push_back(std::move(row));
@@ -398,8 +398,8 @@ void print_compare(std::ostream& os, const SweepOutcomes& a, const SweepOutcomes
   for (const auto& p : r.pairs) {
     if (!p.changed()) continue;
     const Cell &x = a.cells[p.a], &y = b.cells[p.b];
-    os << "  heading " << exact_text(x.heading_deg) << "  Fr " << exact_text(x.Fr) << "  H/λ "
-       << exact_text(x.H_over_lambda) << "  λ/L " << exact_text(x.lambda_over_L) << ":";
+    os << "  heading " << exact_text(x.point.heading_deg) << "  Fr " << exact_text(x.point.Fr) << "  H/λ "
+       << exact_text(x.point.H_over_lambda) << "  λ/L " << exact_text(x.point.lambda_over_L) << ":";
     if (p.surf_changed)
       os << "  surf " << regime(x, LabelKind::surf) << " → " << regime(y, LabelKind::surf);
     if (p.broach_changed)

@@ -42,10 +42,10 @@ std::string csv_quote(const std::string& s) {
 }
 
 double axis_value(const Cell& c, PlaneAxis a) {
-  return a == PlaneAxis::lambda_over_L ? c.lambda_over_L : c.H_over_lambda;
+  return a == PlaneAxis::lambda_over_L ? c.point.lambda_over_L : c.point.H_over_lambda;
 }
 double fixed_value(const Cell& c, PlaneAxis a) {
-  return a == PlaneAxis::lambda_over_L ? c.H_over_lambda : c.lambda_over_L;
+  return a == PlaneAxis::lambda_over_L ? c.point.H_over_lambda : c.point.lambda_over_L;
 }
 
 std::string deg_text(double d) { return exact_text(d) + "°"; }
@@ -114,11 +114,11 @@ const std::vector<std::string> kCellHeader = {"variant",
                                               "grid_point"};
 
 std::vector<std::string> cell_row(const Cell& c) {
-  return {c.variant,
-          exact_text(c.heading_deg),
-          exact_text(c.Fr),
-          exact_text(c.H_over_lambda),
-          exact_text(c.lambda_over_L),
+  return {c.point.variant,
+          exact_text(c.point.heading_deg),
+          exact_text(c.point.Fr),
+          exact_text(c.point.H_over_lambda),
+          exact_text(c.point.lambda_over_L),
           sweep::status_text(c.status),
           c.surf,
           c.broach,
@@ -163,8 +163,8 @@ std::vector<LabelKind> map_kinds(const Plane& plane) {
 std::vector<Plane> map_planes(const std::vector<Cell>& cells) {
   std::set<double> lambdas, Hs;
   for (const Cell& c : cells) {
-    lambdas.insert(c.lambda_over_L);
-    Hs.insert(c.H_over_lambda);
+    lambdas.insert(c.point.lambda_over_L);
+    Hs.insert(c.point.H_over_lambda);
   }
   std::vector<PlaneAxis> axes;
   if (lambdas.size() >= 2 || Hs.size() < 2) axes.push_back(PlaneAxis::lambda_over_L);
@@ -175,14 +175,14 @@ std::vector<Plane> map_planes(const std::vector<Cell>& cells) {
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const Cell& c = cells[i];
       if (!c.on_grid) continue;  // a refinement run: on its line's boundaries, not a cell of the map
-      auto& p = planes[{c.variant, c.heading_deg, fixed_value(c, a)}];
-      p.variant = c.variant;
-      p.heading_deg = c.heading_deg;
+      auto& p = planes[{c.point.variant, c.point.heading_deg, fixed_value(c, a)}];
+      p.variant = c.point.variant;
+      p.heading_deg = c.point.heading_deg;
       p.axis = a;
       p.fixed = fixed_value(c, a);
       p.cells.push_back(i);
       p.x_values.push_back(axis_value(c, a));
-      p.Fr_values.push_back(c.Fr);
+      p.Fr_values.push_back(c.point.Fr);
     }
     for (auto& [k, p] : planes) {
       for (auto* v : {&p.x_values, &p.Fr_values}) {
@@ -219,9 +219,9 @@ std::vector<Polyline> plane_boundaries(const Plane& p, LabelKind kind,
   std::map<std::string, std::map<double, std::vector<double>>> points;
   std::vector<std::string> order;
   for (const GridLine& g : lines) {
-    if (g.variant != p.variant || !same(g.heading_deg, p.heading_deg)) continue;
-    const double fixed = p.axis == PlaneAxis::lambda_over_L ? g.H_over_lambda : g.lambda_over_L;
-    const double x = p.axis == PlaneAxis::lambda_over_L ? g.lambda_over_L : g.H_over_lambda;
+    if (g.fixed.variant != p.variant || !same(g.fixed.heading_deg, p.heading_deg)) continue;
+    const double fixed = p.axis == PlaneAxis::lambda_over_L ? g.fixed.H_over_lambda : g.fixed.lambda_over_L;
+    const double x = p.axis == PlaneAxis::lambda_over_L ? g.fixed.lambda_over_L : g.fixed.H_over_lambda;
     if (!same(fixed, p.fixed)) continue;
     for (const Boundary& b : g.boundaries) {
       if (b.kind != kind || b.rule == "U0 = c") continue;  // that one is the U0 = c line itself
@@ -287,10 +287,10 @@ std::vector<std::pair<double, double>> refined_points_across(const Plane& p, Lab
   std::vector<std::pair<double, double>> out;
   const LineAxis along = p.axis == PlaneAxis::lambda_over_L ? LineAxis::lambda_over_L : LineAxis::H_over_lambda;
   for (const GridLine& g : across) {
-    if (g.along != along || g.variant != p.variant || !same(g.heading_deg, p.heading_deg)) continue;
-    if (!same(p.axis == PlaneAxis::lambda_over_L ? g.H_over_lambda : g.lambda_over_L, p.fixed)) continue;
+    if (g.along != along || g.fixed.variant != p.variant || !same(g.fixed.heading_deg, p.heading_deg)) continue;
+    if (!same(p.axis == PlaneAxis::lambda_over_L ? g.fixed.H_over_lambda : g.fixed.lambda_over_L, p.fixed)) continue;
     for (const Boundary& b : g.boundaries)
-      if (b.kind == kind && b.rule != "U0 = c" && b.above - b.below < step * (1 - 1e-9)) out.emplace_back(b.at, g.Fr);
+      if (b.kind == kind && b.rule != "U0 = c" && b.above - b.below < step * (1 - 1e-9)) out.emplace_back(b.at, g.fixed.Fr);
   }
   return out;
 }
@@ -405,25 +405,22 @@ std::vector<ThresholdDistance> threshold_distances(const std::vector<GridLine>& 
     if (!capture) continue;
     for (const ReferenceCurve& c : curves) {
       if (c.line_kind != "threshold") continue;
-      if ((c.variant && *c.variant != g.variant) ||
-          (c.heading_deg && !same(*c.heading_deg, g.heading_deg)))
+      if ((c.variant && *c.variant != g.fixed.variant) ||
+          (c.heading_deg && !same(*c.heading_deg, g.fixed.heading_deg)))
         continue;
       const bool along_lambda = c.axis == PlaneAxis::lambda_over_L;
-      const double fixed = along_lambda ? g.H_over_lambda : g.lambda_over_L;
+      const double fixed = along_lambda ? g.fixed.H_over_lambda : g.fixed.lambda_over_L;
       if (c.fixed && !same(*c.fixed, fixed)) continue;
-      const double Fr = curve_at(c, along_lambda ? g.lambda_over_L : g.H_over_lambda);
+      const double Fr = curve_at(c, along_lambda ? g.fixed.lambda_over_L : g.fixed.H_over_lambda);
       if (!std::isfinite(Fr)) continue;
       const bool seen = std::any_of(out.begin(), out.end(), [&](const ThresholdDistance& d) {
-        return d.curve == c.name && d.variant == g.variant && same(d.heading_deg, g.heading_deg) &&
-               same(d.H_over_lambda, g.H_over_lambda) && same(d.lambda_over_L, g.lambda_over_L);
+        return d.curve == c.name && d.line.variant == g.fixed.variant && same(d.line.heading_deg, g.fixed.heading_deg) &&
+               same(d.line.H_over_lambda, g.fixed.H_over_lambda) && same(d.line.lambda_over_L, g.fixed.lambda_over_L);
       });
       if (seen) continue;  // the same line on the other plane through it
       ThresholdDistance d;
-      d.variant = g.variant;
+      d.line = g.fixed;
       d.curve = c.name;
-      d.heading_deg = g.heading_deg;
-      d.H_over_lambda = g.H_over_lambda;
-      d.lambda_over_L = g.lambda_over_L;
       d.Fr_simulated = capture->at;
       d.Fr_threshold = Fr;
       d.grid_step_Fr = capture->above - capture->below;
@@ -436,8 +433,8 @@ std::vector<ThresholdDistance> threshold_distances(const std::vector<GridLine>& 
 void print_threshold_distances(std::ostream& os, const std::vector<ThresholdDistance>& d) {
   std::vector<std::pair<std::string, std::string>> names;  // (variant, curve), first-seen order
   for (const auto& x : d)
-    if (std::find(names.begin(), names.end(), std::pair{x.variant, x.curve}) == names.end())
-      names.emplace_back(x.variant, x.curve);
+    if (std::find(names.begin(), names.end(), std::pair{x.line.variant, x.curve}) == names.end())
+      names.emplace_back(x.line.variant, x.curve);
   if (names.empty()) return;
   os << "Analytical surf-riding threshold vs the simulated capture boundary (Fr_threshold - "
         "Fr_simulated; > 0: the line lies above; threshold_distances.csv):\n";
@@ -445,7 +442,7 @@ void print_threshold_distances(std::ostream& os, const std::vector<ThresholdDist
     double sum = 0, lo = 1e300, hi = -1e300, step = 0;
     int n = 0;
     for (const auto& x : d) {
-      if (x.variant != variant || x.curve != curve) continue;
+      if (x.line.variant != variant || x.curve != curve) continue;
       const double v = x.distance();
       sum += v;
       lo = std::min(lo, v);
@@ -486,8 +483,8 @@ void write_boundaries(const fs::path& file, const std::vector<GridLine>& lines, 
     header.push_back(h);
   std::vector<std::vector<std::string>> rows;
   for (const GridLine& g : lines) {
-    std::vector<std::string> key = {g.variant, exact_text(g.heading_deg)};
-    for (double v : {g.Fr, g.H_over_lambda, g.lambda_over_L})
+    std::vector<std::string> key = {g.fixed.variant, exact_text(g.fixed.heading_deg)};
+    for (double v : {g.fixed.Fr, g.fixed.H_over_lambda, g.fixed.lambda_over_L})
       if (!std::isnan(v)) key.push_back(exact_text(v));
     const auto add = [&](std::vector<std::string> tail) {
       std::vector<std::string> r = key;
@@ -537,7 +534,7 @@ MapsResult write_maps(const SweepOutcomes& sweep, const fs::path& dir,
                   [](const ReferenceCurve& c) { return c.line_kind == "threshold"; })) {
     std::vector<std::vector<std::string>> rows;
     for (const ThresholdDistance& d : res.threshold_distances)
-      rows.push_back({d.variant, exact_text(d.heading_deg), exact_text(d.H_over_lambda), exact_text(d.lambda_over_L),
+      rows.push_back({d.line.variant, exact_text(d.line.heading_deg), exact_text(d.line.H_over_lambda), exact_text(d.line.lambda_over_L),
                       d.curve, exact_text(d.Fr_simulated), exact_text(d.Fr_threshold), exact_text(d.distance()),
                       exact_text(d.grid_step_Fr)});
     write_csv(dir / "threshold_distances.csv",
@@ -671,13 +668,13 @@ void print_boundaries(std::ostream& os, const std::vector<GridLine>& lines) {
   for (const GridLine& g : lines) {
     if (g.points.empty()) continue;
     for (LabelKind k : {LabelKind::surf, LabelKind::broach}) {
-      if (k == LabelKind::broach && g.heading_deg == 0) {
+      if (k == LabelKind::broach && g.fixed.heading_deg == 0) {
         bool any = false;
         for (const auto& b : g.boundaries) any |= b.kind == LabelKind::broach;
         if (!any && g.first_broach == "none") continue;
       }
-      os << "  " << g.variant << "  heading " << exact_text(g.heading_deg) << "  H/λ "
-         << exact_text(g.H_over_lambda) << "  λ/L " << exact_text(g.lambda_over_L) << "  " << name(k) << ": "
+      os << "  " << g.fixed.variant << "  heading " << exact_text(g.fixed.heading_deg) << "  H/λ "
+         << exact_text(g.fixed.H_over_lambda) << "  λ/L " << exact_text(g.fixed.lambda_over_L) << "  " << name(k) << ": "
          << (k == LabelKind::surf ? g.first_surf : g.first_broach) << " from Fr "
          << exact_text(g.points.front().x);
       for (const auto& b : g.boundaries) {

@@ -79,8 +79,8 @@ std::vector<ReferenceCurve> read_reference_curves(const std::filesystem::path& f
 /// grid line of the sweep: the simulated Fr at which surf-riding (capture) begins, against
 /// the threshold curve interpolated linearly at the line's λ/L or H/λ.
 struct ThresholdDistance {
-  std::string variant, curve;
-  double heading_deg = 0, H_over_lambda = 0, lambda_over_L = 0;
+  sweep::RunPoint line;  ///< the grid line (GridLine::fixed: its Fr is NaN)
+  std::string curve;
   double Fr_simulated = kNaN;  ///< the lowest boundary into surf-riding (from none, marginal, overtaking)
   double Fr_threshold = kNaN;  ///< the curve at this line
   double grid_step_Fr = kNaN;  ///< the Fr spacing of the bracketing grid points

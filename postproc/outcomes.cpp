@@ -74,11 +74,7 @@ Cell cell_of(const sweep::RunRecord& r, std::size_t row) {
   Cell c;
   c.row = row;
   c.job_id = r.job_id;
-  c.variant = r.point.variant;
-  c.Fr = r.point.Fr;
-  c.H_over_lambda = r.point.H_over_lambda;
-  c.lambda_over_L = r.point.lambda_over_L;
-  c.heading_deg = r.point.heading_deg;
+  c.point = r.point;
   c.status = r.status;
   return c;
 }

@@ -21,8 +21,8 @@ inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// One summary row of a sweep (a grid point of one variant) and its outcome.
 struct Cell {
   std::size_t row = 0;  ///< position in the store's summary
-  std::string job_id, variant;
-  double Fr = 0, H_over_lambda = 0, lambda_over_L = 0, heading_deg = 0;
+  std::string job_id;
+  sweep::RunPoint point;
   std::optional<RunStatus> status;  ///< the run's status; nullopt: pending (sweep::status_text)
   bool on_grid = true;  ///< a grid point of the spec; false for a refinement run (refine.hpp)
   bool labelled = false;

@@ -14,7 +14,7 @@ namespace broach::postproc {
 
 namespace {
 using Point = std::tuple<std::string, double, double, double, double>;  // variant, heading, H/λ, λ/L, Fr
-Point point_of(const Cell& c) { return {c.variant, c.heading_deg, c.H_over_lambda, c.lambda_over_L, c.Fr}; }
+Point point_of(const Cell& c) { return {c.point.variant, c.point.heading_deg, c.point.H_over_lambda, c.point.lambda_over_L, c.point.Fr}; }
 Point point_of(const sweep::RunPoint& p) { return {p.variant, p.heading_deg, p.H_over_lambda, p.lambda_over_L, p.Fr}; }
 
 const std::pair<LineAxis, double sweep::Refinement::*> kAxes[] = {
@@ -32,22 +32,22 @@ std::vector<sweep::RunPoint> refinement_points(const std::vector<Cell>& cells, c
     if (!(tol > 0)) continue;
     // Only the lines through a grid point: a midpoint along one axis is not the start of a
     // line along another, or two axes would fill the plane between them.
-    const auto line_key = [axis = axis](const auto& x) {
+    const auto line_key = [axis = axis](const sweep::RunPoint& x) {
       return std::make_tuple(x.variant, x.heading_deg, axis == LineAxis::Fr ? 0.0 : x.Fr,
                              axis == LineAxis::H_over_lambda ? 0.0 : x.H_over_lambda,
                              axis == LineAxis::lambda_over_L ? 0.0 : x.lambda_over_L);
     };
-    std::set<decltype(line_key(cells.front()))> grid_line;
+    std::set<decltype(line_key(cells.front().point))> grid_line;
     for (const Cell& c : cells)
-      if (c.on_grid) grid_line.insert(line_key(c));
+      if (c.on_grid) grid_line.insert(line_key(c.point));
     for (const GridLine& line : grid_lines(cells, {}, axis)) {
-      if (!grid_line.count(line_key(line))) continue;
+      if (!grid_line.count(line_key(line.fixed))) continue;
       for (const Boundary& b : line.boundaries) {
         if (b.rule == "U0 = c") continue;
         if (b.above - b.below <= tol * (1 + 1e-9)) continue;
         const double m = sweep::round12(0.5 * (b.below + b.above));
         if (!(m > b.below && m < b.above)) continue;
-        sweep::RunPoint p{line.variant, line.Fr, line.H_over_lambda, line.lambda_over_L, line.heading_deg};
+        sweep::RunPoint p = line.fixed;
         (axis == LineAxis::Fr ? p.Fr : axis == LineAxis::H_over_lambda ? p.H_over_lambda : p.lambda_over_L) = m;
         if (!occupied.count(point_of(p))) mids.insert(point_of(p));
       }

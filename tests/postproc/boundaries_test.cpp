@@ -36,10 +36,10 @@ TEST(BoundaryExtraction, SyntheticMapWithKnownBoundariesIsInterpolatedExactly) {
     std::vector<Cell> cells;
     for (double Fr : Frs) {
       Cell c;
-      c.variant = "bare";
-      c.lambda_over_L = L;
-      c.H_over_lambda = 0.06;
-      c.Fr = Fr;
+      c.point.variant = "bare";
+      c.point.lambda_over_L = L;
+      c.point.H_over_lambda = 0.06;
+      c.point.Fr = Fr;
       c.labelled = true;
       c.broach = "none";
       c.max_heading_dev_deg = 1;
@@ -141,9 +141,9 @@ TEST(BoundaryExtraction, UnlabelledCellsAreSkipped) {
   std::vector<Cell> cells(3);
   const double peaks[] = {0.8, 0.0, 1.0};
   for (int i = 0; i < 3; ++i) {
-    cells[i].variant = "bare";
-    cells[i].lambda_over_L = 1;
-    cells[i].Fr = 0.2 + 0.1 * i;
+    cells[i].point.variant = "bare";
+    cells[i].point.lambda_over_L = 1;
+    cells[i].point.Fr = 0.2 + 0.1 * i;
     cells[i].labelled = i != 1;
     cells[i].surf = i == 0 ? "none" : "marginal";
     cells[i].broach = "none";
@@ -165,10 +165,10 @@ TEST(BoundaryExtraction, AlongWaveLengthTheCaptureAndTheCelerityLineAreExact) {
   std::vector<Cell> cells;
   for (double L : {1.0, 1.25, 1.5, 1.75, 2.0}) {
     Cell c;
-    c.variant = "bare";
-    c.Fr = Fr;
-    c.H_over_lambda = 0.06;
-    c.lambda_over_L = L;
+    c.point.variant = "bare";
+    c.point.Fr = Fr;
+    c.point.H_over_lambda = 0.06;
+    c.point.lambda_over_L = L;
     c.labelled = true;
     c.broach = "none";
     c.max_heading_dev_deg = 1;
@@ -182,8 +182,8 @@ TEST(BoundaryExtraction, AlongWaveLengthTheCaptureAndTheCelerityLineAreExact) {
   const auto lines = grid_lines(cells, {}, LineAxis::lambda_over_L);
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_EQ(lines[0].along, LineAxis::lambda_over_L);
-  EXPECT_EQ(lines[0].Fr, Fr);
-  EXPECT_TRUE(std::isnan(lines[0].lambda_over_L));
+  EXPECT_EQ(lines[0].fixed.Fr, Fr);
+  EXPECT_TRUE(std::isnan(lines[0].fixed.lambda_over_L));
   ASSERT_EQ(lines[0].boundaries.size(), 2u);
   EXPECT_EQ(lines[0].boundaries[0].to, "wave-blocking");
   EXPECT_NEAR(lines[0].boundaries[0].at, 1.3, 1e-12);

@@ -42,7 +42,7 @@ TEST(Compare, DetectsTheChangedCellAndTheBoundaryShift) {
   for (const auto& p : r.pairs) {
     if (!p.changed()) continue;
     ++changed;
-    EXPECT_DOUBLE_EQ(a.cells[p.a].Fr, 0.35);
+    EXPECT_DOUBLE_EQ(a.cells[p.a].point.Fr, 0.35);
     EXPECT_EQ(a.cells[p.a].surf, "none");
     EXPECT_EQ(b.cells[p.b].surf, "marginal");
     EXPECT_TRUE(p.surf_changed);

@@ -26,11 +26,11 @@ std::string slurp(const fs::path& p) {
 
 Cell cell(double Fr, double H, double L, double heading, const std::string& variant = "bare") {
   Cell c;
-  c.variant = variant;
-  c.Fr = Fr;
-  c.H_over_lambda = H;
-  c.lambda_over_L = L;
-  c.heading_deg = heading;
+  c.point.variant = variant;
+  c.point.Fr = Fr;
+  c.point.H_over_lambda = H;
+  c.point.lambda_over_L = L;
+  c.point.heading_deg = heading;
   return c;
 }
 
@@ -183,18 +183,18 @@ TEST(ThresholdCurves, DrawnOnlyOnTheirVariantAndHeadingPlanes) {
 
 TEST(ThresholdCurves, DistanceIsTheInterpolatedLineMinusTheCaptureBoundary) {
   GridLine g;
-  g.variant = "bare";
-  g.heading_deg = 0;
-  g.H_over_lambda = 0.06;
-  g.lambda_over_L = 1.25;
+  g.fixed.variant = "bare";
+  g.fixed.heading_deg = 0;
+  g.fixed.H_over_lambda = 0.06;
+  g.fixed.lambda_over_L = 1.25;
   Boundary to_marginal{LabelKind::surf, "none", "marginal", 0.27, 0.25, 0.30, "midpoint"};
   Boundary capture{LabelKind::surf, "marginal", "surf-riding", 0.325, 0.30, 0.35, "midpoint"};
   Boundary blocking{LabelKind::surf, "surf-riding", "wave-blocking", 0.446, 0.4, 0.45, "U0 = c"};
   g.boundaries = {to_marginal, capture, blocking};
   GridLine far = g;  // a line the curve does not cover
-  far.lambda_over_L = 3.0;
+  far.fixed.lambda_over_L = 3.0;
   GridLine heading20 = g;
-  heading20.heading_deg = 20;
+  heading20.fixed.heading_deg = 20;
 
   ReferenceCurve het;
   het.name = "het";

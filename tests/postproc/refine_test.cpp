@@ -17,11 +17,11 @@ using Field = std::function<std::pair<std::string, std::string>(double, double)>
 
 Cell labelled_cell(double L, double Fr, const Field& f) {
   Cell c;
-  c.variant = "bare";
-  c.heading_deg = 20;
-  c.H_over_lambda = 0.06;
-  c.lambda_over_L = L;
-  c.Fr = Fr;
+  c.point.variant = "bare";
+  c.point.heading_deg = 20;
+  c.point.H_over_lambda = 0.06;
+  c.point.lambda_over_L = L;
+  c.point.Fr = Fr;
   c.status = RunStatus::completed;
   std::tie(c.surf, c.broach) = f(L, Fr);
   c.labelled = true;
@@ -56,9 +56,9 @@ std::vector<Cell> refine(const std::vector<double>& lines, const Field& f, doubl
 std::vector<double> brackets(const std::vector<Cell>& cells, double L, double boundary) {
   double below = -1, above = 10;
   for (const Cell& c : cells)
-    if (c.lambda_over_L == L) {
-      if (c.Fr <= boundary) below = std::max(below, c.Fr);
-      if (c.Fr > boundary) above = std::min(above, c.Fr);
+    if (c.point.lambda_over_L == L) {
+      if (c.point.Fr <= boundary) below = std::max(below, c.point.Fr);
+      if (c.point.Fr > boundary) above = std::min(above, c.point.Fr);
     }
   return {below, above};
 }
@@ -169,7 +169,7 @@ TEST(BoundaryRefinement, AlongWaveLengthABoundaryParallelToTheFrAxisIsBracketed)
   // Along Fr nothing changes on any line, so an Fr tolerance alone adds nothing.
   EXPECT_TRUE(refinement_points(cells, {.Fr = 0.005}).empty());
   for (const GridLine& line : grid_lines(cells, {}, LineAxis::lambda_over_L)) {
-    ASSERT_EQ(line.boundaries.size(), 1u) << "Fr " << line.Fr;
+    ASSERT_EQ(line.boundaries.size(), 1u) << "Fr " << line.fixed.Fr;
     EXPECT_LT(line.boundaries[0].below, L_b);
     EXPECT_GE(line.boundaries[0].above, L_b);
     EXPECT_LE(line.boundaries[0].above - line.boundaries[0].below, 0.025);
