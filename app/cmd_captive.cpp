@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "solver/core/text.hpp"
 #include "app/commands.hpp"
 #include "sweep/scheduler.hpp"
 #include "gap/captive.hpp"
@@ -27,15 +28,12 @@ Injection parse_injections(const std::vector<std::string>& list, InputIssues& is
       continue;
     }
     const std::string name = s.substr(0, eq);
-    double v = 0;
-    try {
-      std::size_t used = 0;
-      v = std::stod(s.substr(eq + 1), &used);
-      if (used != s.size() - eq - 1 || !std::isfinite(v)) throw std::invalid_argument("");
-    } catch (const std::exception&) {
+    const std::optional<double> value = parse_finite(std::string_view(s).substr(eq + 1));
+    if (!value) {
       issues.add("--inject", "\"" + s + "\": the value is not a finite number");
       continue;
     }
+    const double v = *value;
     if (name == "k") {
       inj.dk += v;
       continue;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "solver/core/text.hpp"
 #include "app/commands.hpp"
 #include "sweep/scheduler.hpp"
 #include "solver/input_error.hpp"
@@ -20,23 +21,23 @@ namespace {
 std::vector<double> expand(const std::vector<std::string>& items, const std::string& opt, InputIssues& is) {
   std::vector<double> v;
   for (const auto& s : items) {
-    try {
-      const auto c1 = s.find(':');
-      if (c1 == std::string::npos) {
-        std::size_t pos = 0;
-        v.push_back(std::stod(s, &pos));
-        if (pos != s.size()) throw std::invalid_argument(s);
+    const std::string_view t = s;
+    const auto c1 = t.find(':'), c2 = c1 == t.npos ? t.npos : t.find(':', c1 + 1);
+    if (c1 == t.npos) {
+      if (const auto x = parse_finite(t)) {
+        v.push_back(*x);
         continue;
       }
-      const auto c2 = s.find(':', c1 + 1);
-      if (c2 == std::string::npos) throw std::invalid_argument(s);
-      const double a = std::stod(s.substr(0, c1)), b = std::stod(s.substr(c1 + 1, c2 - c1 - 1));
-      const int n = std::stoi(s.substr(c2 + 1));
-      if (n < 1) throw std::invalid_argument(s);
-      for (int i = 0; i < n; ++i) v.push_back(n == 1 ? a : a + (b - a) * i / (n - 1));
-    } catch (const std::exception&) {
-      is.add(opt, "expected numbers or ranges from:to:n, got '" + s + "'");
+    } else if (c2 != t.npos) {
+      const auto a = parse_finite(t.substr(0, c1)), b = parse_finite(t.substr(c1 + 1, c2 - c1 - 1));
+      const auto n = parse_finite(t.substr(c2 + 1));
+      if (a && b && n && *n >= 1 && *n <= 10000 && *n == std::floor(*n)) {
+        const int count = static_cast<int>(*n);
+        for (int i = 0; i < count; ++i) v.push_back(count == 1 ? *a : *a + (*b - *a) * i / (count - 1));
+        continue;
+      }
     }
+    is.add(opt, "expected numbers or ranges from:to:n, got '" + s + "'");
   }
   return v;
 }

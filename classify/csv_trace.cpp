@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "solver/core/text.hpp"
+
 namespace broach::classify {
 namespace {
 
@@ -25,28 +27,6 @@ std::string_view trim(std::string_view s) {
   if (b == std::string_view::npos) return {};
   const auto e = s.find_last_not_of(ws);
   return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  while (true) {
-    const auto comma = line.find(',', start);
-    fields.push_back(
-        trim(line.substr(start, comma == std::string_view::npos ? comma : comma - start)));
-    if (comma == std::string_view::npos) break;
-    start = comma + 1;
-  }
-  return fields;
-}
-
-std::optional<double> parse_number(std::string_view s) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return std::nullopt;
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
-  return v;
 }
 
 class Issues {
@@ -116,15 +96,13 @@ Trace read_trace_csv(std::istream& in, const std::string& source) {
     const std::string_view line = trim(raw);
     if (line.empty() || line.front() == '#') continue;
     last_line = line_no;
-    const std::vector<std::string_view> fields = split(line);
+    const std::vector<std::string> fields = split_csv_line(line);
 
     if (!have_header) {
       have_header = true;
       header_fields = fields.size();
       for (std::size_t f = 0; f < fields.size(); ++f) {
-        std::string_view h = fields[f];
-        if (h.size() >= 2 && h.front() == '"' && h.back() == '"')
-          h = trim(h.substr(1, h.size() - 2));
+        const std::string_view h = fields[f];  // unquoted by split_csv_line
         for (int c = 0; c < kNumCols; ++c) {
           if (h != kColNames[c]) continue;
           if (index[c]) {

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "classify/csv_trace.hpp"
+#include "solver/core/text.hpp"
 #include "solver/output_file.hpp"
 
 namespace broach::gap {
@@ -20,28 +21,6 @@ std::string trim(std::string s) {
   if (b == std::string::npos) return "";
   const auto e = s.find_last_not_of(" \t\r");
   return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(trim(cell));
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
-
-std::optional<double> to_number(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-  if (used != s.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
 }
 
 std::string at_line(const fs::path& f, int line) { return f.string() + " line " + std::to_string(line); }
@@ -165,7 +144,7 @@ TestTable read_test_table(const fs::path& file, TestType type, InputIssues& issu
       t.comments.push_back(trim(s.substr(1)));
       continue;
     }
-    const auto cells = split_csv(s);
+    const auto cells = split_csv_line(s);
     if (!have_header) {
       have_header = true;
       header_ok = true;
@@ -219,7 +198,7 @@ TestTable read_test_table(const fs::path& file, TestType type, InputIssues& issu
     for (std::size_t i = 0; i < cells.size(); ++i) {
       const auto [kind, k] = map[i];
       const std::string& name = kind == 0 ? ins[k] : kind == 1 ? vals[k] : vals[k] + "_unc";
-      const auto v = to_number(cells[i]);
+      const auto v = parse_finite(cells[i]);
       if (!v) {
         issues.add(at_line(file, n), "column \"" + name + "\": \"" + cells[i] + "\" is not a finite number");
         ok = false;

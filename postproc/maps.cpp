@@ -52,47 +52,6 @@ std::string deg_text(double d) { return exact_text(d) + "°"; }
 
 std::string kind_title(LabelKind k) { return k == LabelKind::surf ? "Surf-riding" : "Broaching"; }
 
-std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cur;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cur += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cur += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.push_back(cur);
-      cur.clear();
-    } else if (c != '\r') {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  for (auto& f : out) {
-    const auto b = f.find_first_not_of(" \t");
-    const auto e = f.find_last_not_of(" \t");
-    f = b == std::string::npos ? "" : f.substr(b, e - b + 1);
-  }
-  return out;
-}
-
-std::optional<double> parse_number(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  double v = 0;
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
 const std::vector<std::string> kCellHeader = {"variant",
                                               "heading_deg",
                                               "Fr",
@@ -342,15 +301,15 @@ std::vector<ReferenceCurve> read_reference_curves(const fs::path& file) {
       issues.add(where, "axis: expected lambda_over_L or H_over_lambda, got '" + axis + "'");
     const std::string fixed = get("fixed");
     if (!fixed.empty()) {
-      key.fixed = parse_number(fixed);
+      key.fixed = parse_finite(fixed);
       if (!key.fixed) issues.add(where, "fixed: not a number: '" + fixed + "'");
     }
     const std::string map = get("map");
     key.map = map.empty() ? "any" : map;
     if (key.map != "any" && key.map != "surf" && key.map != "broach")
       issues.add(where, "map: expected surf, broach or any, got '" + map + "'");
-    const auto x = parse_number(get("x"));
-    const auto Fr = parse_number(get("Fr"));
+    const auto x = parse_finite(get("x"));
+    const auto Fr = parse_finite(get("Fr"));
     if (!x) issues.add(where, "x: not a number: '" + get("x") + "'");
     if (!Fr) issues.add(where, "Fr: not a number: '" + get("Fr") + "'");
     if (!x || !Fr) continue;

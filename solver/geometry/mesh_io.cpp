@@ -1,3 +1,4 @@
+#include "solver/core/text.hpp"
 #include "solver/geometry/mesh_io.hpp"
 
 #include <algorithm>
@@ -77,13 +78,12 @@ bool parse_double(std::string_view t, double& value) {
   std::size_t n = 0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     char c = t[i];
-    if (i == 0 && c == '+') continue;
     if (c == 'D' || c == 'd') c = 'e';
     buf[n++] = c;
   }
-  if (n == 0) return false;
-  const auto r = std::from_chars(buf, buf + n, value, std::chars_format::general);
-  return r.ec == std::errc() && r.ptr == buf + n && std::isfinite(value);
+  const std::optional<double> v = parse_finite(std::string_view(buf, n));
+  if (v) value = *v;
+  return v.has_value();
 }
 
 bool parse_int(std::string_view t, long& value) {
