@@ -46,9 +46,11 @@ if(BROACH_FUZZ)
 endif()
 
 # One library per top-level module, from every .cpp under its folder (new files need no
-# CMake edit). A module with no sources yet is an interface library.
+# CMake edit), but for solver/core/, which is broach_core. A module with no sources yet is
+# an interface library.
 function(broach_module name dir)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
+  list(FILTER srcs EXCLUDE REGEX "^${PROJECT_SOURCE_DIR}/solver/core/")
   if(srcs)
     add_library(${name} STATIC ${srcs})
     target_link_libraries(${name} PUBLIC ${ARGN})

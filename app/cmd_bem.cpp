@@ -27,7 +27,7 @@
 #include "solver/geometry/mesh_check.hpp"
 #include "solver/geometry/mesh_io.hpp"
 #include "solver/geometry/wetted_surface.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 #include "solver/radiation/hydro_database.hpp"
 #include "solver/radiation/wamit_io.hpp"
 #include "sweep/hydro_database_store.hpp"

@@ -14,7 +14,7 @@
 #include "classify/csv_trace.hpp"
 #include "postproc/maps.hpp"
 #include "postproc/outcomes.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 #include "sweep/lock.hpp"
 #include "sweep/store_outcomes.hpp"
 
@@ -135,7 +135,7 @@ void classify_trace_file(const std::string& file, const TraceOptions& o, const C
   try {
     const classify::Trace trace = classify::read_trace_csv_file(file);
     outcome = classify::classify_trace(trace, p);
-  } catch (const classify::TraceError& e) {
+  } catch (const InputError& e) {
     // Parameter names (celerity_mps, ...) are reported under their CLI options.
     const std::map<std::string, std::string> option = {
         {"celerity_mps", "--celerity"},

@@ -3,7 +3,7 @@
 
 #include "app/commands.hpp"
 #include "postproc/compare.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach::app {
 

@@ -39,7 +39,7 @@
 #include "solver/geometry/mesh_check.hpp"
 #include "solver/geometry/mesh_quality.hpp"
 #include "solver/geometry/mesh_io.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 #include "solver/output_file.hpp"
 
 namespace broach::app {

@@ -9,7 +9,7 @@
 #include "sweep/scheduler.hpp"
 #include "postproc/maps.hpp"
 #include "postproc/plot_runner.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 #include "solver/surge/craft_surge.hpp"
 
 namespace broach::app {

@@ -11,7 +11,7 @@
 #include "app/commands.hpp"
 #include "solver/output_file.hpp"
 #include "sweep/scheduler.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 #include "solver/quasi_steady.hpp"
 
 namespace broach::app {

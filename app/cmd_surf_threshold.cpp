@@ -11,7 +11,7 @@
 #include "solver/core/text.hpp"
 #include "app/commands.hpp"
 #include "sweep/scheduler.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 #include "solver/output_file.hpp"
 #include "solver/surge/craft_surge.hpp"
 

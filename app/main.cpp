@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "app/commands.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 #include "sweep/hydro_database_store.hpp"
 #include "sweep/lock.hpp"
 #include "sweep/scheduler.hpp"

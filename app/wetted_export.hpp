@@ -6,7 +6,7 @@
 #include <string>
 
 #include "solver/case.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach::app {
 

@@ -62,7 +62,7 @@ double onset_yaw_acceleration(const std::vector<double>& t_s,
                               const std::vector<double>& yaw_rate_radps, std::size_t i,
                               double window_s);
 
-/// Throws TraceError if the trace or the parameters are invalid.
+/// Throws InputError if the trace or the parameters are invalid.
 BroachResult classify_broach(const Trace& trace, const ClassifyParams& params);
 
 }  // namespace broach::classify

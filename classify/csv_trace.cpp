@@ -44,12 +44,12 @@ class Issues {
     if (dropped_ > 0) {
       issues_.push_back({source_, "and " + std::to_string(dropped_) + " more problems"});
     }
-    throw TraceError(std::move(issues_));
+    throw InputError(std::move(issues_));
   }
 
  private:
   const std::string& source_;
-  std::vector<TraceIssue> issues_;
+  std::vector<InputIssue> issues_;
   std::size_t dropped_ = 0;
 };
 
@@ -171,7 +171,7 @@ Trace read_trace_csv(std::istream& in, const std::string& source) {
 Trace read_trace_csv_file(const std::string& path) {
   std::ifstream in(path);
   if (!in)
-    throw TraceError(path, std::string("cannot open the trace file: ") + std::strerror(errno));
+    throw InputError(path, std::string("cannot open the trace file: ") + std::strerror(errno));
   return read_trace_csv(in, path);
 }
 

@@ -12,7 +12,7 @@
 // Errors are collected, not thrown at the first: a missing or duplicated column, a row with
 // the wrong number of fields, a value that is not a finite number, a time not greater than
 // the previous row's, fewer than 3 data rows. Each carries "<source> line <n>" (the file's
-// own line numbers, header included) and all are thrown together as one TraceError (the
+// own line numbers, header included) and all are thrown together as one InputError (the
 // first kMaxCsvIssues, then a count of the rest).
 #include <cstddef>
 #include <istream>
@@ -31,7 +31,7 @@ void skip_utf8_bom(std::istream& in);
 /// Reads a whole CSV trace from `in`; `source` names it in errors ("trace.csv").
 Trace read_trace_csv(std::istream& in, const std::string& source);
 
-/// Opens and reads `path` (named as given in errors). TraceError if it cannot be opened.
+/// Opens and reads `path` (named as given in errors). InputError if it cannot be opened.
 Trace read_trace_csv_file(const std::string& path);
 
 }  // namespace broach::classify

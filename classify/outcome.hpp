@@ -46,7 +46,7 @@ struct Outcome {
   std::string status;  ///< Trace::status, unchanged
 };
 
-/// Both labels and every metric. Throws one TraceError with every problem of the trace and
+/// Both labels and every metric. Throws one InputError with every problem of the trace and
 /// of the parameters.
 Outcome classify_trace(const Trace& trace, const ClassifyParams& params);
 

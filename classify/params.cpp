@@ -10,7 +10,7 @@ namespace broach::classify {
 namespace {
 
 // Adds an issue unless v lies in the range from lo to hi, each end open or closed as told.
-void in_range(std::vector<TraceIssue>& issues, const char* name, double v, double lo, bool lo_open,
+void in_range(std::vector<InputIssue>& issues, const char* name, double v, double lo, bool lo_open,
               double hi, bool hi_open, const std::string& unit) {
   const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
   if (ok) return;
@@ -27,8 +27,8 @@ void in_range(std::vector<TraceIssue>& issues, const char* name, double v, doubl
 }
 }  // namespace
 
-std::vector<TraceIssue> check_params(const ClassifyParams& p) {
-  std::vector<TraceIssue> issues;
+std::vector<InputIssue> check_params(const ClassifyParams& p) {
+  std::vector<InputIssue> issues;
   const double inf = INFINITY;
   in_range(issues, "celerity_mps", p.celerity_mps, 0.0, true, inf, true, " m/s");
   in_range(issues, "calm_speed_mps", p.calm_speed_mps, 0.0, true, inf, true, " m/s");

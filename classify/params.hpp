@@ -56,6 +56,6 @@ struct ClassifyParams {
 };
 
 /// Every parameter out of its range, each named by its field ("celerity_mps"). Empty if valid.
-std::vector<TraceIssue> check_params(const ClassifyParams& params);
+std::vector<InputIssue> check_params(const ClassifyParams& params);
 
 }  // namespace broach::classify

@@ -45,7 +45,7 @@ struct SurfResult {
   std::optional<double> xi_over_lambda;
 };
 
-/// Throws TraceError if the trace or the parameters are invalid.
+/// Throws InputError if the trace or the parameters are invalid.
 SurfResult classify_surf(const Trace& trace, const ClassifyParams& params);
 
 }  // namespace broach::classify

@@ -3,25 +3,8 @@
 #include <cmath>
 
 namespace broach::classify {
-namespace {
-std::string summarise(const std::vector<TraceIssue>& issues) {
-  std::string s;
-  for (const auto& i : issues) {
-    if (!s.empty()) s += '\n';
-    s += i.where + ": " + i.message;
-  }
-  return s;
-}
-}  // namespace
-
-TraceError::TraceError(std::vector<TraceIssue> issues)
-    : std::runtime_error(summarise(issues)), issues_(std::move(issues)) {}
-
-TraceError::TraceError(std::string where, std::string message)
-    : TraceError(std::vector<TraceIssue>{{std::move(where), std::move(message)}}) {}
-
-std::vector<TraceIssue> check_trace(const Trace& trace) {
-  std::vector<TraceIssue> issues;
+std::vector<InputIssue> check_trace(const Trace& trace) {
+  std::vector<InputIssue> issues;
   const std::size_t n = trace.t_s.size();
   if (n < 3) {
     issues.push_back({"trace", std::to_string(n) +

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "solver/core/input_error.hpp"
+
 namespace broach::classify {
 
 inline constexpr double kPi = 3.14159265358979323846;
@@ -36,27 +38,12 @@ struct Trace {
   bool has_xi() const { return !xi_over_lambda.empty(); }
 };
 
-/// One problem found in a trace, its parameters or its file.
-struct TraceIssue {
-  std::string where;    ///< "trace.csv line 7", "trace sample 12", or a parameter name
-  std::string message;  ///< what is wrong, and what was expected
-};
-
-/// Thrown once with every issue found (same shape as broach::InputError, which classify
-/// cannot use because it must not depend on solver/). The app maps it to exit code 2.
-class TraceError : public std::runtime_error {
- public:
-  explicit TraceError(std::vector<TraceIssue> issues);
-  TraceError(std::string where, std::string message);
-  const std::vector<TraceIssue>& issues() const { return issues_; }
-
- private:
-  std::vector<TraceIssue> issues_;
-};
+// Problems of a trace, its parameters or its file are InputIssues ("trace.csv line 7",
+// "trace sample 12", or a parameter name), thrown together as one InputError (exit 2).
 
 /// Every structural problem of a trace: column lengths, fewer than 3 samples, non-finite
 /// values, non-increasing time. Empty when the trace can be classified.
-std::vector<TraceIssue> check_trace(const Trace& trace);
+std::vector<InputIssue> check_trace(const Trace& trace);
 
 /// Angle wrapped to (−π, π].
 double wrap_angle(double angle_rad);

@@ -3,10 +3,10 @@
 namespace broach::classify::detail {
 
 void require_valid(const Trace& trace, const ClassifyParams& params) {
-  std::vector<TraceIssue> issues = check_trace(trace);
-  const std::vector<TraceIssue> p = check_params(params);
+  std::vector<InputIssue> issues = check_trace(trace);
+  const std::vector<InputIssue> p = check_params(params);
   issues.insert(issues.end(), p.begin(), p.end());
-  if (!issues.empty()) throw TraceError(std::move(issues));
+  if (!issues.empty()) throw InputError(std::move(issues));
 }
 
 double time_mean(const std::vector<double>& t, const std::vector<double>& v, std::size_t first) {

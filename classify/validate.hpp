@@ -8,7 +8,7 @@
 
 namespace broach::classify::detail {
 
-/// Throws one TraceError with every problem of the trace and of the parameters.
+/// Throws one InputError with every problem of the trace and of the parameters.
 void require_valid(const Trace& trace, const ClassifyParams& params);
 
 /// Time average of v over samples [first, size) by the trapezoidal rule:

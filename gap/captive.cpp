@@ -10,8 +10,8 @@
 #include "solver/calm_water.hpp"
 #include "solver/equilibrium.hpp"
 #include "solver/forces/resistance.hpp"
-#include "solver/input_error.hpp"
-#include "solver/json_reader.hpp"
+#include "solver/core/input_error.hpp"
+#include "solver/core/json_reader.hpp"
 
 namespace broach::gap {
 namespace {

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "solver/child_process.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 #include "solver/output_file.hpp"
 
 namespace broach::gap {

@@ -19,7 +19,7 @@
 #include <string_view>
 #include <vector>
 
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach::gap {
 

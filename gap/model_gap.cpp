@@ -10,7 +10,7 @@
 #include <set>
 #include <sstream>
 
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach::gap {
 namespace fs = std::filesystem;

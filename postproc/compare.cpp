@@ -9,7 +9,7 @@
 #include <ostream>
 #include <set>
 
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach::postproc {
 namespace fs = std::filesystem;

@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "classify/csv_trace.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach::postproc {
 namespace fs = std::filesystem;

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 #include "sweep/spec.hpp"
 
 namespace broach::postproc {
@@ -20,16 +20,16 @@ classify::Trace trace_from_run(const sweep::RunRecord& run,
   };
   const long t = column("t"), u = column("u_wave"), yaw = column("yaw"), r = column("yaw_rate_e"),
              nozzle = column("nozzle"), xi = column("xi_over_lambda");
-  std::vector<classify::TraceIssue> missing;
+  std::vector<InputIssue> missing;
   for (const auto& [index, name] :
        {std::pair{t, "t"}, std::pair{u, "u_wave"}, std::pair{yaw, "yaw"},
         std::pair{r, "yaw_rate_e"}, std::pair{nozzle, "nozzle"}})
     if (index < 0)
       missing.push_back({"run " + run.job_id, std::string("the store has no channel ") + name});
-  if (!missing.empty()) throw classify::TraceError(std::move(missing));
+  if (!missing.empty()) throw InputError(std::move(missing));
   const std::size_t nc = run.channels;
   if (nc != channel_names.size() || run.trace.size() != run.rows * nc)
-    throw classify::TraceError(
+    throw InputError(
         "run " + run.job_id, "its trace has " + std::to_string(nc) + " columns, the store lists " +
                                  std::to_string(channel_names.size()) + " channels");
   classify::Trace tr;
@@ -95,7 +95,7 @@ std::function<bool(const sweep::RunRecord&)> on_grid_of(const sweep::StoreHeader
   return [](const sweep::RunRecord&) { return true; };
 }
 
-std::string issues_text(const classify::TraceError& e) {
+std::string issues_text(const InputError& e) {
   std::string s;
   for (const auto& i : e.issues()) s += (s.empty() ? "" : "; ") + i.where + ": " + i.message;
   return s;
@@ -126,11 +126,13 @@ SweepOutcomes classify_store(const fs::path& store, const classify::ClassifyPara
           meta.point.heading_deg);
       cell.celerity_mps = p.celerity_mps;
       cell.calm_speed_mps = p.calm_speed_mps;
+      // A store that cannot be read is an error of the command; a trace the classifier
+      // cannot use leaves its cell unlabelled, with the reason.
+      const sweep::RunRecord run = sweep::read_run(it->second);
       try {
-        const sweep::RunRecord run = sweep::read_run(it->second);
         const classify::Trace trace = trace_from_run(run, contents.channel_names);
         fill_cell(cell, classify::classify_trace(trace, p), p);
-      } catch (const classify::TraceError& e) {
+      } catch (const InputError& e) {
         cell.note = issues_text(e);
       }
     }

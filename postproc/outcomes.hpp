@@ -45,7 +45,7 @@ struct SweepOutcomes {
 
 /// The classifier's input from a stored run, channels found by name: t, u_wave, yaw
 /// (heading χ from the wave direction), yaw_rate_e (dψ/dt), nozzle, xi_over_lambda
-/// (optional). TraceError naming the missing channels.
+/// (optional). InputError naming the missing channels.
 classify::Trace trace_from_run(const sweep::RunRecord& run,
                                const std::vector<std::string>& channel_names);
 

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <tuple>
 
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach::postproc {
 

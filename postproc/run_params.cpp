@@ -4,8 +4,8 @@
 
 #include "solver/case.hpp"
 #include "solver/force_sections.hpp"
-#include "solver/input_error.hpp"
-#include "solver/json_reader.hpp"
+#include "solver/core/input_error.hpp"
+#include "solver/core/json_reader.hpp"
 #include "solver/waves/regular_wave.hpp"
 
 namespace broach::postproc {

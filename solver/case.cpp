@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "solver/force_sections.hpp"
-#include "solver/json_reader.hpp"
+#include "solver/core/json_reader.hpp"
 
 namespace broach {
 namespace {

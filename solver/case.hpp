@@ -26,7 +26,7 @@
 #include "solver/geometry/appendages.hpp"
 #include "solver/geometry/hull_form.hpp"
 #include "solver/geometry/mesh.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach {
 

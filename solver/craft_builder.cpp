@@ -9,7 +9,7 @@
 
 #include "solver/hash.hpp"
 #include "solver/geometry/wetted_surface.hpp"
-#include "solver/json_reader.hpp"
+#include "solver/core/json_reader.hpp"
 #include "solver/radiation/rankine_added_mass.hpp"
 
 namespace broach {

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "solver/force_registry.hpp"
-#include "solver/json_reader.hpp"
+#include "solver/core/json_reader.hpp"
 
 namespace broach {
 namespace {

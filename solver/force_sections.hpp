@@ -27,7 +27,7 @@
 #include "solver/forces/skeg_lift.hpp"
 #include "solver/forces/waterjet.hpp"
 #include "solver/case.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach {
 

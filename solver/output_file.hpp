@@ -12,7 +12,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach {
 

@@ -4,8 +4,8 @@
 #include <functional>
 #include <string>
 
-#include "solver/input_error.hpp"
-#include "solver/json_reader.hpp"
+#include "solver/core/input_error.hpp"
+#include "solver/core/json_reader.hpp"
 #include "solver/simulation.hpp"
 
 namespace broach {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 #include "sweep/store.hpp"
 
 namespace broach::sweep::h5 {

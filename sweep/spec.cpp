@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "solver/json_reader.hpp"
+#include "solver/core/json_reader.hpp"
 #include "solver/run_request.hpp"
 #include "sweep/hash.hpp"
 

@@ -48,8 +48,8 @@
 #include <vector>
 
 #include "solver/case.hpp"
-#include "solver/input_error.hpp"
-#include "solver/json_reader.hpp"
+#include "solver/core/input_error.hpp"
+#include "solver/core/json_reader.hpp"
 
 namespace broach::sweep {
 

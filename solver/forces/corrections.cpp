@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "solver/json_reader.hpp"
+#include "solver/core/json_reader.hpp"
 #include "solver/output_file.hpp"
 
 namespace broach {

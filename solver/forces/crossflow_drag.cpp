@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "solver/json_reader.hpp"
+#include "solver/core/json_reader.hpp"
 
 namespace broach {
 

@@ -31,7 +31,7 @@
 #include "solver/craft_geometry.hpp"
 #include "solver/forces/force_model.hpp"
 #include "solver/forces/savitsky_planing.hpp"
-#include "solver/json_reader.hpp"
+#include "solver/core/json_reader.hpp"
 
 namespace broach {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "solver/json_reader.hpp"
+#include "solver/core/json_reader.hpp"
 
 namespace broach {
 namespace {

@@ -24,7 +24,7 @@
 #include "solver/craft_geometry.hpp"
 #include "solver/control/autopilot.hpp"
 #include "solver/forces/force_model.hpp"
-#include "solver/json_reader.hpp"
+#include "solver/core/json_reader.hpp"
 
 namespace broach {
 

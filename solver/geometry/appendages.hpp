@@ -23,7 +23,7 @@
 #include <string>
 
 #include "solver/geometry/loft.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach {
 

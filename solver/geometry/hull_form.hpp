@@ -27,7 +27,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach {
 

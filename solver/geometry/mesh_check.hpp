@@ -18,7 +18,7 @@
 
 #include "solver/geometry/mesh.hpp"
 #include "solver/geometry/mesh_io.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach {
 

@@ -18,7 +18,7 @@
 #include <string_view>
 #include <unordered_map>
 
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach {
 namespace {

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "solver/json_reader.hpp"
+#include "solver/core/json_reader.hpp"
 #include "solver/core/text.hpp"
 
 namespace broach::surge {

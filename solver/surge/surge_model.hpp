@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 #include "solver/surge/surge_dynamics.hpp"
 
 namespace broach::surge {

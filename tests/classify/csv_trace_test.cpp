@@ -22,13 +22,13 @@ Trace read(const std::string& text) {
   return read_trace_csv(in, "trace.csv");
 }
 
-std::vector<TraceIssue> issues_of(const std::string& text) {
+std::vector<InputIssue> issues_of(const std::string& text) {
   try {
     read(text);
-  } catch (const TraceError& e) {
+  } catch (const InputError& e) {
     return e.issues();
   }
-  ADD_FAILURE() << "expected a TraceError";
+  ADD_FAILURE() << "expected a InputError";
   return {};
 }
 
@@ -124,8 +124,8 @@ TEST(CsvTrace, ErrorsBeyondTheCapAreCounted) {
 TEST(CsvTrace, UnreadableFileIsAnError) {
   try {
     read_trace_csv_file("/nonexistent/trace.csv");
-    FAIL() << "expected TraceError";
-  } catch (const TraceError& e) {
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
     EXPECT_EQ(e.issues().at(0).where, "/nonexistent/trace.csv");
   }
 }

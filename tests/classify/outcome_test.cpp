@@ -111,8 +111,8 @@ TEST(Outcome, EveryInvalidParameterIsReportedAtOnce) {
   p.marginal_surf_fraction = 1.5;
   try {
     classify_trace(speed_only(10.0, 1.0, constant(4.0)), p);
-    FAIL() << "expected TraceError";
-  } catch (const TraceError& e) {
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
     std::vector<std::string> where;
     for (const auto& i : e.issues()) where.push_back(i.where);
     EXPECT_EQ(where, (std::vector<std::string>{"celerity_mps", "calm_speed_mps", "nozzle_max_rad",
@@ -124,14 +124,14 @@ TEST(Outcome, InvalidTraceIsRejectedWithEveryProblem) {
   // A column of the wrong length is reported; so are time going backwards and a NaN.
   Trace tr = speed_only(4.0, 1.0, constant(4.0));
   tr.nozzle_rad.pop_back();
-  EXPECT_THROW(classify_trace(tr, base_params()), TraceError);
+  EXPECT_THROW(classify_trace(tr, base_params()), InputError);
   Trace back = speed_only(4.0, 1.0, constant(4.0));
   back.t_s[3] = 1.5;
   back.u_wave_mps[1] = NAN;
   try {
     classify_trace(back, base_params());
-    FAIL() << "expected TraceError";
-  } catch (const TraceError& e) {
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
     ASSERT_EQ(e.issues().size(), 2u);
     EXPECT_EQ(e.issues()[0].where, "trace sample 1");
     EXPECT_EQ(e.issues()[1].where, "trace sample 3");

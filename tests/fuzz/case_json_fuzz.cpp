@@ -1,7 +1,7 @@
 // Fuzz target: a case file (JSON text -> parse_case and every force-model section), as
 // load_case reads it.
 #include "solver/case.hpp"
-#include "solver/json_reader.hpp"
+#include "solver/core/json_reader.hpp"
 #include "tests/fuzz/fuzz_target.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -14,7 +14,7 @@
 #include <fstream>
 #include <string>
 
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach::fuzz {
 

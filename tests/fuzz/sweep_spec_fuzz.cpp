@@ -1,6 +1,6 @@
 // Fuzz target: a sweep spec (JSON text -> parse_spec, which reads the case it names: the
 // seeds are the project's specs, relative to cases/sweeps).
-#include "solver/json_reader.hpp"
+#include "solver/core/json_reader.hpp"
 #include "sweep/spec.hpp"
 #include "tests/fuzz/fuzz_target.hpp"
 

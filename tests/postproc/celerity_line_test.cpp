@@ -9,7 +9,7 @@
 
 #include "postproc/maps.hpp"
 #include "postproc/run_params.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach::postproc {
 namespace {

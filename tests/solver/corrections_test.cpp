@@ -11,8 +11,8 @@
 #include "knrm_craft.hpp"
 #include "solver/craft_builder.hpp"
 #include "solver/forces/resistance.hpp"
-#include "solver/input_error.hpp"
-#include "solver/json_reader.hpp"
+#include "solver/core/input_error.hpp"
+#include "solver/core/json_reader.hpp"
 
 namespace broach {
 namespace {

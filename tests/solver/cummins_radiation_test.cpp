@@ -12,7 +12,7 @@
 #include <numbers>
 
 #include "knrm_craft.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 #include "solver/simulation.hpp"
 
 namespace broach {

@@ -10,7 +10,7 @@
 
 #include "solver/geometry/mesh_check.hpp"
 #include "solver/geometry/primitives.hpp"
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach {
 namespace {

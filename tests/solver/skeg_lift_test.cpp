@@ -6,8 +6,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "solver/input_error.hpp"
-#include "solver/json_reader.hpp"
+#include "solver/core/input_error.hpp"
+#include "solver/core/json_reader.hpp"
 
 namespace broach {
 namespace {

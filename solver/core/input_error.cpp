@@ -1,4 +1,4 @@
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach {
 namespace {

@@ -1,4 +1,4 @@
-#include "solver/json_reader.hpp"
+#include "solver/core/json_reader.hpp"
 
 #include <algorithm>
 #include <cmath>

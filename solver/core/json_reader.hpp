@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/input_error.hpp"
+#include "solver/core/input_error.hpp"
 
 namespace broach {
 
