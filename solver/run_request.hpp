@@ -31,10 +31,10 @@ struct RunRequest {
   double H_over_lambda = 0;  ///< wave steepness (1/7: the breaking limit)
   double lambda_over_L = 1;  ///< wave length over Lpp
   double heading_deg = 0;    ///< from the wave direction
-  double duration_s = 100;
-  double dt_s = 0;           ///< time step; 0 = the paper's rule (one panel length per step)
-  int ramp_steps = 25;
-  int trace_every = 1;
+  double duration_s = RunSettings{}.duration_s;
+  double dt_s = RunSettings{}.dt_s;  ///< time step; 0 = the paper's rule (one panel length per step)
+  int ramp_steps = RunSettings{}.ramp_steps;
+  int trace_every = RunSettings{}.trace_every;
   bool forces = false;       ///< keep each force model's wrench in the trace (RunSettings::forces)
 };
 

@@ -185,11 +185,11 @@ SweepSpec parse_spec(const json& j, const fs::path& base_dir, InputIssues& issue
   if (const std::string why = job_count_problem(s); !why.empty()) issues.add("/grid", why);
 
   if (auto run = r.object("run", false)) {
-    s.run.duration_s = run->number_or("duration_s", 100, parameter_rule("duration_s").range);
-    s.run.dt_s = run->number_or("dt_s", 0, parameter_rule("dt_s").range);
-    s.run.ramp_steps = run->integer_or("ramp_steps", 25, parameter_rule("ramp_steps").range);
-    s.run.trace_every = run->integer_or("trace_every", 1, parameter_rule("trace_every").range);
-    s.run.capsize_roll_deg = run->number_or("capsize_roll_deg", 90, {.min = 0, .max = 180, .min_exclusive = true});
+    s.run.duration_s = run->number_or("duration_s", RunOptions{}.duration_s, parameter_rule("duration_s").range);
+    s.run.dt_s = run->number_or("dt_s", RunOptions{}.dt_s, parameter_rule("dt_s").range);
+    s.run.ramp_steps = run->integer_or("ramp_steps", RunOptions{}.ramp_steps, parameter_rule("ramp_steps").range);
+    s.run.trace_every = run->integer_or("trace_every", RunOptions{}.trace_every, parameter_rule("trace_every").range);
+    s.run.capsize_roll_deg = run->number_or("capsize_roll_deg", RunOptions{}.capsize_roll_deg, {.min = 0, .max = 180, .min_exclusive = true});
     s.run.panels_along = run->integer_or("panels_along", 0, {.min = 0, .max = 2000});
     if (s.run.panels_along > 0 && s.run.panels_along < 4)
       issues.add("/run/panels_along", "value " + std::to_string(s.run.panels_along) +

@@ -48,17 +48,20 @@
 #include <vector>
 
 #include "solver/case.hpp"
+#include "solver/simulation.hpp"
 #include "solver/core/input_error.hpp"
 #include "solver/core/json_reader.hpp"
 
 namespace broach::sweep {
 
+/// The spec's "run" section: the solver's RunSettings at its edge (degrees), the defaults
+/// being RunSettings' own.
 struct RunOptions {
-  double duration_s = 100;
-  double dt_s = 0;
-  int ramp_steps = 25;
-  int trace_every = 1;
-  double capsize_roll_deg = 90;
+  double duration_s = RunSettings{}.duration_s;
+  double dt_s = RunSettings{}.dt_s;
+  int ramp_steps = RunSettings{}.ramp_steps;
+  int trace_every = RunSettings{}.trace_every;
+  double capsize_roll_deg = 90;  ///< RunSettings::capsize_roll_rad, π/2
   int panels_along = 0;
   bool forces = false;  ///< store each force model's wrench with the trace (runs/<id>/forces)
 };
