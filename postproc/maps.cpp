@@ -22,8 +22,6 @@ const char* name(PlaneAxis axis) {
 }
 
 
-std::string field(double v) { return std::isfinite(v) ? exact_text(v) : ""; }
-
 namespace {
 
 std::string safe(const std::string& s) {
@@ -32,13 +30,6 @@ std::string safe(const std::string& s) {
     o +=
         (std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '-' || c == '.') ? c : '_';
   return o.empty() ? "_" : o;
-}
-
-std::string csv_quote(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string o = "\"";
-  for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return o + "\"";
 }
 
 double axis_value(const Cell& c, PlaneAxis a) {
@@ -417,20 +408,6 @@ void print_threshold_distances(std::ostream& os, const std::vector<ThresholdDist
   }
 }
 
-void write_csv(const fs::path& file, const std::vector<std::string>& header,
-               const std::vector<std::vector<std::string>>& rows) {
-  if (file.has_parent_path()) fs::create_directories(file.parent_path());
-  std::ofstream out(file, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write " + file.string());
-  const auto put = [&](const std::vector<std::string>& r) {
-    for (std::size_t i = 0; i < r.size(); ++i) out << (i ? "," : "") << csv_quote(r[i]);
-    out << "\n";
-  };
-  put(header);
-  for (const auto& r : rows) put(r);
-  out.flush();
-  if (!out) throw std::runtime_error("writing " + file.string() + " failed (disk full?)");
-}
 
 void write_boundaries(const fs::path& file, const std::vector<GridLine>& lines, LineAxis along) {
   std::vector<std::string> header = {"variant", "heading_deg"};

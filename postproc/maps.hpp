@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "postproc/boundaries.hpp"
+#include "postproc/csv_file.hpp"
 #include "postproc/outcomes.hpp"
 #include "solver/core/text.hpp"
 
@@ -123,11 +124,6 @@ void print_boundaries(std::ostream& os, const std::vector<GridLine>& lines);
 
 // ---- shared with compare ----------------------------------------------------------------
 
-/// Writes a CSV (header + rows), creating the file's folder if needed.
-void write_csv(const std::filesystem::path& file, const std::vector<std::string>& header,
-               const std::vector<std::vector<std::string>>& rows);
-/// A field for a CSV: the number, or empty for NaN.
-std::string field(double v);
 /// The label a map of `kind` shows for a cell: its surf or broach label, or the run's
 /// status (pending, failed) when unlabelled.
 std::string regime(const Cell& c, LabelKind kind);

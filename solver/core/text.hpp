@@ -84,4 +84,13 @@ inline std::vector<std::string> split_csv_line(std::string_view line) {
   return out;
 }
 
+/// `field` as a CSV field (RFC 4180): as it is, or in double quotes with every quote
+/// doubled when it holds a comma, a quote or a line break. split_csv_line reads it back.
+inline std::string csv_field(std::string_view field) {
+  if (field.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(field);
+  std::string o = "\"";
+  for (char c : field) o += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return o + "\"";
+}
+
 }  // namespace broach
