@@ -6,6 +6,7 @@
 #include <random>
 #include <sstream>
 #include <stdexcept>
+#include <nlohmann/json.hpp>
 
 #include "solver/calm_water.hpp"
 #include "solver/equilibrium.hpp"

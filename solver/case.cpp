@@ -7,6 +7,7 @@
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <nlohmann/json.hpp>
 
 #include "solver/force_sections.hpp"
 #include "solver/core/json_reader.hpp"

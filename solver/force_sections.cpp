@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numbers>
 #include <stdexcept>
+#include <nlohmann/json.hpp>
 
 #include "solver/force_registry.hpp"
 #include "solver/core/json_reader.hpp"

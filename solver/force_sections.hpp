@@ -12,7 +12,7 @@
 // A section left out takes its defaults. build_craft_model configures the models from
 // these values.
 #include <functional>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 

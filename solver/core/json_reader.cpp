@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <nlohmann/json.hpp>
 
 #include "solver/core/text.hpp"
 

@@ -6,7 +6,7 @@
 //   JsonReader r(j, "/hull", issues);
 //   double B = r.number("beam_m", {.min = 0, .min_exclusive = true});
 //   r.reject_unknown();   // any key not read is reported as unknown
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <limits>
 #include <optional>
 #include <set>

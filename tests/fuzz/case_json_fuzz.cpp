@@ -1,5 +1,6 @@
 // Fuzz target: a case file (JSON text -> parse_case and every force-model section), as
 // load_case reads it.
+#include <nlohmann/json.hpp>
 #include "solver/case.hpp"
 #include "solver/core/json_reader.hpp"
 #include "tests/fuzz/fuzz_target.hpp"

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "solver/core/input_error.hpp"
 #include "solver/core/json_reader.hpp"

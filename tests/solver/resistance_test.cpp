@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <nlohmann/json.hpp>
 
 namespace broach {
 namespace {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <nlohmann/json.hpp>
 
 #include "solver/core/input_error.hpp"
 #include "solver/core/json_reader.hpp"
