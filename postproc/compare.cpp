@@ -154,11 +154,8 @@ CompareResult compare_sweeps(const SweepOutcomes& a, const SweepOutcomes& b,
         const auto shift_of = [&](const Boundary* x, const Boundary* y) {
           const Boundary& any = x ? *x : *y;
           BoundaryShift sh;
-          sh.variant_a = va;
+          sh.line = ga.fixed;
           sh.variant_b = vb;
-          sh.heading_deg = ga.fixed.heading_deg;
-          sh.H_over_lambda = ga.fixed.H_over_lambda;
-          sh.lambda_over_L = ga.fixed.lambda_over_L;
           sh.kind = any.kind;
           sh.from = any.from;
           sh.to = any.to;
@@ -273,8 +270,8 @@ CompareResult write_compare(const SweepOutcomes& a, const SweepOutcomes& b, cons
   {
     std::vector<std::vector<std::string>> rows;
     for (const auto& s : r.shifts)
-      rows.push_back({s.variant_a, s.variant_b, exact_text(s.heading_deg), exact_text(s.H_over_lambda),
-                      exact_text(s.lambda_over_L), name(s.kind), s.from, s.to, field(s.Fr_a),
+      rows.push_back({s.line.variant, s.variant_b, exact_text(s.line.heading_deg), exact_text(s.line.H_over_lambda),
+                      exact_text(s.line.lambda_over_L), name(s.kind), s.from, s.to, field(s.Fr_a),
                       field(s.Fr_b), field(s.shift()), s.rule_a, s.rule_b,
                       std::isnan(s.Fr_a)   ? "only in B"
                       : std::isnan(s.Fr_b) ? "only in A"
@@ -408,8 +405,8 @@ void print_compare(std::ostream& os, const SweepOutcomes& a, const SweepOutcomes
   }
   os << "Boundary shifts (Fr of B − Fr of A):\n";
   for (const auto& s : r.shifts) {
-    os << "  " << s.variant_a << "→" << s.variant_b << "  heading " << exact_text(s.heading_deg)
-       << "  H/λ " << exact_text(s.H_over_lambda) << "  λ/L " << exact_text(s.lambda_over_L) << "  "
+    os << "  " << s.line.variant << "→" << s.variant_b << "  heading " << exact_text(s.line.heading_deg)
+       << "  H/λ " << exact_text(s.line.H_over_lambda) << "  λ/L " << exact_text(s.line.lambda_over_L) << "  "
        << name(s.kind) << " " << s.from << " → " << s.to << ": ";
     if (std::isnan(s.Fr_a))
       os << "only in B (Fr " << std::fixed << std::setprecision(4) << s.Fr_b << ")";

@@ -28,8 +28,8 @@ struct CellPair {
 };
 
 struct BoundaryShift {
-  std::string variant_a, variant_b;
-  double heading_deg = 0, H_over_lambda = 0, lambda_over_L = 0;
+  sweep::RunPoint line;   ///< A's grid line (GridLine::fixed: variant A, Fr NaN)
+  std::string variant_b;  ///< B's variant on the same line
   LabelKind kind = LabelKind::surf;
   std::string from, to;
   double Fr_a = kNaN, Fr_b = kNaN;  ///< NaN where the transition is absent

@@ -53,7 +53,7 @@ TEST(Compare, DetectsTheChangedCellAndTheBoundaryShift) {
   for (const auto& s : r.shifts) {
     if (s.kind != LabelKind::surf || s.to != "marginal") continue;
     ++shifts;
-    EXPECT_EQ(s.variant_a, "bare");
+    EXPECT_EQ(s.line.variant, "bare");
     EXPECT_EQ(s.variant_b, "skegs");
     EXPECT_NEAR(s.Fr_a, 0.375, 1e-12);
     EXPECT_NEAR(s.Fr_b, 0.325, 1e-12);
