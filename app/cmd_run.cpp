@@ -37,11 +37,11 @@ void add_run_command(CLI::App& app) {
                   "heading from the wave direction, deg (0 following seas, positive to starboard)")
       ->required();
   cmd->add_option("--variant", o->req.variant, "hull variant (default bare)");
-  cmd->add_option("--duration-s", o->req.duration_s, "free-sailing time, s (default 100)");
-  cmd->add_option("--dt-s", o->req.dt_s, "time step, s (default: one panel length per step)");
-  cmd->add_option("--ramp-steps", o->req.ramp_steps, "steps over which wave and accelerations ramp up (default 25)");
-  cmd->add_option("--trace-every", o->req.trace_every, "keep every N-th step in the trace (default 1)");
-  cmd->add_flag("--forces", o->req.forces,
+  cmd->add_option("--duration-s", o->req.settings.duration_s, "free-sailing time, s (default 100)");
+  cmd->add_option("--dt-s", o->req.settings.dt_s, "time step, s (default: one panel length per step)");
+  cmd->add_option("--ramp-steps", o->req.settings.ramp_steps, "steps over which wave and accelerations ramp up (default 25)");
+  cmd->add_option("--trace-every", o->req.settings.trace_every, "keep every N-th step in the trace (default 1)");
+  cmd->add_flag("--forces", o->req.settings.forces,
                 "also keep each force model's wrench at every trace row (X, Y, Z in N and K, M, N "
                 "in N m about G, body frame; plus gravity and the Coriolis term): extra CSV columns "
                 "<model>_X_N ... and runs/<id>/forces in -o; the run itself is unchanged");
@@ -61,8 +61,8 @@ void add_run_command(CLI::App& app) {
       for (char ch : k) opt += (ch == '_' ? '-' : ch);
       return opt == "--H-over-lambda" ? opt : opt == "--H_over_lambda" ? "--H-over-lambda" : opt;
     }, issues);
-    if (dt_given && !(o->req.dt_s > 0))
-      issues.add("--dt-s", "time step must be > 0 s, got " + std::to_string(o->req.dt_s));
+    if (dt_given && !(o->req.settings.dt_s > 0))
+      issues.add("--dt-s", "time step must be > 0 s, got " + std::to_string(o->req.settings.dt_s));
     if (!o->csv.empty()) refuse_existing(o->csv, "--csv", o->force, issues);
     issues.throw_if_any();
     if (!o->h5.empty() && std::filesystem::exists(o->h5))
@@ -79,7 +79,7 @@ void add_run_command(CLI::App& app) {
                                     b.geometry.rest.pose.trim_rad);
       cond = free_sailing_conditions(b.craft, calm, o->req.H_over_lambda, o->req.lambda_over_L,
                                      o->req.heading_deg * deg);
-      r = simulate(b.craft, cond, settings_of(o->req));
+      r = simulate(b.craft, cond, o->req.settings);
     } else {
       // A one-run sweep: the same store, ids, provenance and crash safety as any sweep.
       nlohmann::json spec = {
@@ -88,9 +88,9 @@ void add_run_command(CLI::App& app) {
           {"variants", {o->req.variant}},
           {"grid", {{"Fr", {o->req.Fr}}, {"H_over_lambda", {o->req.H_over_lambda}},
                     {"lambda_over_L", {o->req.lambda_over_L}}, {"heading_deg", {o->req.heading_deg}}}},
-          {"run", {{"duration_s", o->req.duration_s}, {"dt_s", o->req.dt_s},
-                   {"ramp_steps", o->req.ramp_steps}, {"trace_every", o->req.trace_every}}}};
-      if (o->req.forces) spec["run"]["forces"] = true;
+          {"run", {{"duration_s", o->req.settings.duration_s}, {"dt_s", o->req.settings.dt_s},
+                   {"ramp_steps", o->req.settings.ramp_steps}, {"trace_every", o->req.settings.trace_every}}}};
+      if (o->req.settings.forces) spec["run"]["forces"] = true;
       sweep::SweepOptions so;
       so.spec_file = "broach run";
       so.spec_text = spec.dump(2);

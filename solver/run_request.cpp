@@ -49,20 +49,11 @@ void validate(const RunRequest& r, const WhereFn& where, InputIssues& issues) {
   check("H_over_lambda", r.H_over_lambda);
   check("lambda_over_L", r.lambda_over_L);
   check("heading_deg", r.heading_deg);
-  check("duration_s", r.duration_s);
-  check("dt_s", r.dt_s);
-  check("ramp_steps", r.ramp_steps);
-  check("trace_every", r.trace_every);
+  check("duration_s", r.settings.duration_s);
+  check("dt_s", r.settings.dt_s);
+  check("ramp_steps", r.settings.ramp_steps);
+  check("trace_every", r.settings.trace_every);
 }
 
-RunSettings settings_of(const RunRequest& r) {
-  RunSettings s;
-  s.duration_s = r.duration_s;
-  s.dt_s = r.dt_s;
-  s.ramp_steps = r.ramp_steps;
-  s.trace_every = r.trace_every;
-  s.forces = r.forces;
-  return s;
-}
 
 }  // namespace broach

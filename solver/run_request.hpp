@@ -31,11 +31,7 @@ struct RunRequest {
   double H_over_lambda = 0;  ///< wave steepness (1/7: the breaking limit)
   double lambda_over_L = 1;  ///< wave length over Lpp
   double heading_deg = 0;    ///< from the wave direction
-  double duration_s = RunSettings{}.duration_s;
-  double dt_s = RunSettings{}.dt_s;  ///< time step; 0 = the paper's rule (one panel length per step)
-  int ramp_steps = RunSettings{}.ramp_steps;
-  int trace_every = RunSettings{}.trace_every;
-  bool forces = false;       ///< keep each force model's wrench in the trace (RunSettings::forces)
+  RunSettings settings;      ///< ranges: parameter_rule(); forces keeps each model's wrench
 };
 
 /// Maps a parameter name ("Fr", "H_over_lambda", "dt_s", ...) to where the user wrote it:
@@ -44,7 +40,5 @@ using WhereFn = std::function<std::string(const std::string&)>;
 
 /// Records one issue per parameter outside its rule.
 void validate(const RunRequest& r, const WhereFn& where, InputIssues& issues);
-
-RunSettings settings_of(const RunRequest& r);
 
 }  // namespace broach

@@ -58,16 +58,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 constexpr double kPi = 3.14159265358979323846;
 
-RunSettings settings_of(const RunOptions& o) {
-  RunSettings s;
-  s.duration_s = o.duration_s;
-  s.dt_s = o.dt_s;
-  s.ramp_steps = o.ramp_steps;
-  s.trace_every = o.trace_every;
-  s.capsize_roll_rad = o.capsize_roll_deg * kPi / 180.0;
-  s.forces = o.forces;
-  return s;
-}
 
 
 /// The craft of one variant and the calm-water states of its Froude numbers.
@@ -225,7 +215,7 @@ std::string counts_text(const std::map<std::string, std::size_t>& counts) {
 
 SweepSpec spec_of(const SweepOptions& opt) {
   SweepSpec spec = opt.spec_text.empty() ? load_spec(opt.spec_file) : spec_from_text(opt.spec_text, opt.spec_file);
-  if (opt.forces) spec.run.forces = true;
+  if (opt.forces) spec.run.settings.forces = true;
   return spec;
 }
 
@@ -380,7 +370,7 @@ SweepReport run_sweep(const SweepOptions& opt) {
     rep.build_s = seconds_since(t0);
   }
 
-  const RunSettings settings = settings_of(spec.run);
+  const RunSettings settings = spec.run.settings;
   std::mutex store_mutex;
   std::atomic<bool> store_failed{false};
   std::string store_error;
@@ -518,8 +508,8 @@ DryRunReport dry_run(const SweepOptions& opt) {
     const auto t1 = std::chrono::steady_clock::now();
     const CalmWaterState calm = calm_water_equilibrium(b.craft, probe.point.Fr, -g.zG_above_water_m, g.rest.pose.trim_rad);
     const double calm_s = seconds_since(t1);
-    RunSettings s = settings_of(spec.run);
-    s.duration_s = std::min(spec.run.duration_s, 3.0);
+    RunSettings s = spec.run.settings;
+    s.duration_s = std::min(spec.run.settings.duration_s, 3.0);
     const auto t2 = std::chrono::steady_clock::now();
     const RunResult r = simulate(b.craft, free_sailing_conditions(b.craft, calm, probe.point.H_over_lambda,
                                                                   probe.point.lambda_over_L, probe.point.heading_deg * kPi / 180),
@@ -528,8 +518,8 @@ DryRunReport dry_run(const SweepOptions& opt) {
     d.s_per_step = r.steps > 0 ? run_s / static_cast<double>(r.steps) : 0;
     std::set<std::pair<std::string, double>> pairs;
     for (const Job* j : todo) {
-      const double dt = spec.run.dt_s > 0 ? spec.run.dt_s : paper_time_step(b.craft, b.craft.froude_to_speed(j->point.Fr));
-      d.steps_total += spec.run.duration_s / dt + spec.run.ramp_steps;
+      const double dt = spec.run.settings.dt_s > 0 ? spec.run.settings.dt_s : paper_time_step(b.craft, b.craft.froude_to_speed(j->point.Fr));
+      d.steps_total += spec.run.settings.duration_s / dt + spec.run.settings.ramp_steps;
       pairs.insert({j->point.variant, j->point.Fr});
     }
     const int t = d.threads;

@@ -11,6 +11,9 @@
 #include "sweep/hash.hpp"
 
 namespace broach::sweep {
+
+// π as the scheduler writes it: degrees to radians the one way everywhere.
+constexpr double kPi = 3.14159265358979323846;
 namespace {
 
 using nlohmann::json;
@@ -108,6 +111,8 @@ json axis_json(const std::vector<double>& v) {
 
 }  // namespace
 
+double capsize_roll_deg(const RunOptions& o) { return round12(o.settings.capsize_roll_rad * 180.0 / kPi); }
+
 double round12(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.12g", v);
@@ -185,16 +190,18 @@ SweepSpec parse_spec(const json& j, const fs::path& base_dir, InputIssues& issue
   if (const std::string why = job_count_problem(s); !why.empty()) issues.add("/grid", why);
 
   if (auto run = r.object("run", false)) {
-    s.run.duration_s = run->number_or("duration_s", RunOptions{}.duration_s, parameter_rule("duration_s").range);
-    s.run.dt_s = run->number_or("dt_s", RunOptions{}.dt_s, parameter_rule("dt_s").range);
-    s.run.ramp_steps = run->integer_or("ramp_steps", RunOptions{}.ramp_steps, parameter_rule("ramp_steps").range);
-    s.run.trace_every = run->integer_or("trace_every", RunOptions{}.trace_every, parameter_rule("trace_every").range);
-    s.run.capsize_roll_deg = run->number_or("capsize_roll_deg", RunOptions{}.capsize_roll_deg, {.min = 0, .max = 180, .min_exclusive = true});
+    s.run.settings.duration_s = run->number_or("duration_s", RunOptions{}.settings.duration_s, parameter_rule("duration_s").range);
+    s.run.settings.dt_s = run->number_or("dt_s", RunOptions{}.settings.dt_s, parameter_rule("dt_s").range);
+    s.run.settings.ramp_steps = run->integer_or("ramp_steps", RunOptions{}.settings.ramp_steps, parameter_rule("ramp_steps").range);
+    s.run.settings.trace_every = run->integer_or("trace_every", RunOptions{}.settings.trace_every, parameter_rule("trace_every").range);
+    s.run.settings.capsize_roll_rad =
+        run->number_or("capsize_roll_deg", capsize_roll_deg(RunOptions{}), {.min = 0, .max = 180, .min_exclusive = true}) *
+        kPi / 180.0;
     s.run.panels_along = run->integer_or("panels_along", 0, {.min = 0, .max = 2000});
     if (s.run.panels_along > 0 && s.run.panels_along < 4)
       issues.add("/run/panels_along", "value " + std::to_string(s.run.panels_along) +
                                           " out of range: must be 0 (the case's mesh) or >= 4");
-    s.run.forces = run->boolean_or("forces", false);
+    s.run.settings.forces = run->boolean_or("forces", false);
     run->reject_unknown();
   }
 
@@ -258,12 +265,12 @@ json SweepSpec::canonical() const {
                {"H_over_lambda", axis_json(H_over_lambda)},
                {"lambda_over_L", axis_json(lambda_over_L)},
                {"heading_deg", axis_json(heading_deg)}};
-  c["run"] = {{"duration_s", run.duration_s},     {"dt_s", run.dt_s},
-              {"ramp_steps", run.ramp_steps},     {"trace_every", run.trace_every},
-              {"capsize_roll_deg", run.capsize_roll_deg}, {"panels_along", run.panels_along}};
+  c["run"] = {{"duration_s", run.settings.duration_s},     {"dt_s", run.settings.dt_s},
+              {"ramp_steps", run.settings.ramp_steps},     {"trace_every", run.settings.trace_every},
+              {"capsize_roll_deg", capsize_roll_deg(run)}, {"panels_along", run.panels_along}};
   // Only when set: the canonical text, the spec key and the ids of every sweep without
   // force columns stay what they were before the option existed.
-  if (run.forces) c["run"]["forces"] = true;
+  if (run.settings.forces) c["run"]["forces"] = true;
   return c;
 }
 
@@ -281,13 +288,13 @@ SweepSpec spec_from_canonical_unchecked(const json& c) {
   s.lambda_over_L = g.at("lambda_over_L").get<std::vector<double>>();
   s.heading_deg = g.at("heading_deg").get<std::vector<double>>();
   const json& r = c.at("run");
-  s.run.duration_s = r.at("duration_s").get<double>();
-  s.run.dt_s = r.at("dt_s").get<double>();
-  s.run.ramp_steps = r.at("ramp_steps").get<int>();
-  s.run.trace_every = r.at("trace_every").get<int>();
-  s.run.capsize_roll_deg = r.at("capsize_roll_deg").get<double>();
+  s.run.settings.duration_s = r.at("duration_s").get<double>();
+  s.run.settings.dt_s = r.at("dt_s").get<double>();
+  s.run.settings.ramp_steps = r.at("ramp_steps").get<int>();
+  s.run.settings.trace_every = r.at("trace_every").get<int>();
+  s.run.settings.capsize_roll_rad = r.at("capsize_roll_deg").get<double>() * kPi / 180.0;
   s.run.panels_along = r.at("panels_along").get<int>();
-  s.run.forces = r.value("forces", false);
+  s.run.settings.forces = r.value("forces", false);
   return s;
 }
 }  // namespace
@@ -314,13 +321,13 @@ std::string job_id(const SweepSpec& s, const std::string& variant, double Fr, do
   add("H_over_lambda", exact_text(H_over_lambda));
   add("lambda_over_L", exact_text(lambda_over_L));
   add("heading_deg", exact_text(heading_deg));
-  add("duration_s", exact_text(s.run.duration_s));
-  add("dt_s", exact_text(s.run.dt_s));
-  add("ramp_steps", std::to_string(s.run.ramp_steps));
-  add("trace_every", std::to_string(s.run.trace_every));
-  add("capsize_roll_deg", exact_text(s.run.capsize_roll_deg));
+  add("duration_s", exact_text(s.run.settings.duration_s));
+  add("dt_s", exact_text(s.run.settings.dt_s));
+  add("ramp_steps", std::to_string(s.run.settings.ramp_steps));
+  add("trace_every", std::to_string(s.run.settings.trace_every));
+  add("capsize_roll_deg", exact_text(capsize_roll_deg(s.run)));
   add("panels_along", std::to_string(s.run.panels_along));
-  if (s.run.forces) add("forces", "1");  // a run with force columns is a different result
+  if (s.run.settings.forces) add("forces", "1");  // a run with force columns is a different result
   return hex64(fnv1a64(t));
 }
 
@@ -329,7 +336,7 @@ Job job_at(const SweepSpec& s, const RunPoint& p, std::size_t index) {
   j.index = index;
   j.point = p;
   j.id = job_id(s, p.variant, p.Fr, p.H_over_lambda, p.lambda_over_L, p.heading_deg);
-  j.cost = s.run.dt_s > 0 ? s.run.duration_s / s.run.dt_s : s.run.duration_s * p.Fr;
+  j.cost = s.run.settings.dt_s > 0 ? s.run.settings.duration_s / s.run.settings.dt_s : s.run.settings.duration_s * p.Fr;
   return j;
 }
 

@@ -54,17 +54,15 @@
 
 namespace broach::sweep {
 
-/// The spec's "run" section: the solver's RunSettings at its edge (degrees), the defaults
-/// being RunSettings' own.
+/// The spec's "run" section: the solver's settings (SI; "capsize_roll_deg" is read into
+/// capsize_roll_rad) and the mesh resolution.
 struct RunOptions {
-  double duration_s = RunSettings{}.duration_s;
-  double dt_s = RunSettings{}.dt_s;
-  int ramp_steps = RunSettings{}.ramp_steps;
-  int trace_every = RunSettings{}.trace_every;
-  double capsize_roll_deg = 90;  ///< RunSettings::capsize_roll_rad, π/2
-  int panels_along = 0;
-  bool forces = false;  ///< store each force model's wrench with the trace (runs/<id>/forces)
+  RunSettings settings;
+  int panels_along = 0;  ///< 0: the case's mesh
 };
+/// The capsize roll in degrees as the spec writes it (12 significant digits: the value
+/// given reads back as itself).
+double capsize_roll_deg(const RunOptions& o);
 
 /// Boundary refinement tolerances, one per axis along which intervals are bisected; 0: that
 /// axis is not refined.

@@ -124,9 +124,9 @@ TEST(SweepSpec, ForcesEntersTheSpecKeyAndIdsOnlyWhenTrue) {
   EXPECT_EQ(base.canonical_text().find("forces"), std::string::npos) << base.canonical_text();
   EXPECT_EQ(off.canonical_text(), base.canonical_text());
   EXPECT_NE(on.key(), base.key());
-  EXPECT_TRUE(on.run.forces);
-  EXPECT_TRUE(spec_from_canonical(on.canonical()).run.forces);
-  EXPECT_FALSE(spec_from_canonical(base.canonical()).run.forces);
+  EXPECT_TRUE(on.run.settings.forces);
+  EXPECT_TRUE(spec_from_canonical(on.canonical()).run.settings.forces);
+  EXPECT_FALSE(spec_from_canonical(base.canonical()).run.settings.forces);
   const auto jb = expand(base), jo = expand(off), jn = expand(on);
   for (std::size_t i = 0; i < jb.size(); ++i) {
     EXPECT_EQ(jb[i].id, jo[i].id);
