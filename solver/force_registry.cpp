@@ -138,7 +138,7 @@ MadeModel corrections(const ModelContext& x) {
   return {c, c->added_mass_b()};
 }
 
-const ForceModelEntry kRegistry[] = {
+constexpr ForceModelEntry kRegistry[] = {
     {"froude_krylov", false, froude_krylov},
     {"radiation", true, radiation},
     {"resistance", false, resistance},

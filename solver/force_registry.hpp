@@ -21,7 +21,6 @@
 // the friction of the resistance model uses, so a case that lists "resistance" must list
 // "froude_krylov" too. A new force model gets one line in this table (force_registry.cpp)
 // and its section in force_sections.
-#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -62,11 +61,13 @@ struct MadeModel {
   std::vector<int> added_mass_dofs = {0, 1, 2, 3, 4, 5};
 };
 
+/// A plain function, so that the table is constant-initialized: it is usable by code that
+/// runs before main (a static fixture building a craft).
 struct ForceModelEntry {
   std::string_view name;
   /// Made after every model without it, with ModelContext::mass_b filled in.
   bool needs_mass = false;
-  std::function<MadeModel(const ModelContext&)> make;
+  MadeModel (*make)(const ModelContext&) = nullptr;
 };
 
 /// Every model broach has, in evaluation order.
