@@ -160,9 +160,8 @@ TEST(ClassifyCli, SweepStoreGetsItsLabelsInTheSummaryAndStaysReadable) {
          "    for i in s['job_id'].asstr()[...]:\n"
          "        assert f['runs'][i]['trace'].shape[0] > 2\n"
          "print('ok')\n";
-  const int rc =
-      std::system(("cd '" + dir.string() + "' && /usr/bin/python3 check.py > py.txt 2>&1").c_str());
-  EXPECT_EQ(rc, 0) << slurp(dir / "py.txt");
+  const testing::Ran py = testing::run({"/usr/bin/python3", "check.py"}, dir, true);
+  EXPECT_EQ(py.exit_code, 0) << py.out;
 }
 
 }  // namespace

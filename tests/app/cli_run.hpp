@@ -2,13 +2,15 @@
 // Running the broach executable from the app tests of classify, maps and compare: exit code,
 // stdout and stderr, in a scratch folder named after the test.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include "tests/spawn.hpp"
 
 namespace broach::app::cli {
 
@@ -38,17 +40,12 @@ inline fs::path scratch(const std::string& group) {
   return d;
 }
 
-/// Runs `broach ARGS` (ARGS already quoted for the shell) in `dir`.
+/// Runs `broach ARGS` in `dir`, ARGS split as testing::split_words splits them (no shell).
 inline CliResult broach(const fs::path& dir, const std::string& args) {
-  const std::string cmd = "cd '" + dir.string() + "' && '" + kBroach + "' " + args + " >'" +
-                          (dir / "stdout.txt").string() + "' 2>'" + (dir / "stderr.txt").string() +
-                          "'";
-  const int st = std::system(cmd.c_str());
-  CliResult r;
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
-  r.out = slurp(dir / "stdout.txt");
-  r.err = slurp(dir / "stderr.txt");
-  return r;
+  std::vector<std::string> argv{kBroach};
+  for (auto& w : testing::split_words(args)) argv.push_back(std::move(w));
+  const testing::Ran ran = testing::run(argv, dir);
+  return {ran.exit_code, ran.out, ran.err};
 }
 
 /// A tiny sweep on a coarse mesh (2 Fr x 2 lambda/L x 2 headings, 4 s runs) into dir/NAME.h5.

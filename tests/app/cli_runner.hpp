@@ -1,14 +1,13 @@
 #pragma once
-// Runs the built broach executable through the shell and captures its exit code, stdout
-// and stderr, for the end-to-end tests of the commands.
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
+// Runs the built broach executable (no shell: tests/spawn.hpp) and captures its exit code,
+// stdout and stderr, for the end-to-end tests of the commands.
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include "tests/spawn.hpp"
 
 namespace broach::testing {
 
@@ -24,21 +23,13 @@ inline std::string slurp_file(const std::filesystem::path& p) {
   return s.str();
 }
 
-/// `args` is appended to the executable's path as shell words (quote paths yourself).
+/// `args`: the words after `broach`, split as split_words splits them (quote a path with
+/// spaces); run without a shell.
 inline CliResult run_broach(const std::string& args) {
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("broach_cli_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path out = dir / "stdout", err = dir / "stderr";
-  const std::string cmd = std::string(BROACH_BINARY_DIR "/broach ") + args + " >" + out.string() +
-                          " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  CliResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp_file(out);
-  r.err = slurp_file(err);
-  fs::remove_all(dir);
-  return r;
+  std::vector<std::string> argv{BROACH_BINARY_DIR "/broach"};
+  for (auto& w : split_words(args)) argv.push_back(std::move(w));
+  const Ran ran = run(argv);
+  return {ran.exit_code, ran.out, ran.err};
 }
 
 }  // namespace broach::testing

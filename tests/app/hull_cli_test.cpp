@@ -4,6 +4,8 @@
 // and bad input (exit code 2, one message naming the JSON path, option or panel, and no
 // output file).
 #include <gtest/gtest.h>
+
+#include "tests/spawn.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -68,16 +70,13 @@ class HullCli : public ::testing::Test {
 
   // Runs `broach hull ARGS` in `cwd` (default: the scratch directory).
   Outcome broach(const std::string& args, const fs::path& cwd = {}) const {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = "cd '" + (cwd.empty() ? dir_ : cwd).string() + "' && '" + kBroach +
-                            "' hull " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-    const int rc = std::system(cmd.c_str());
+    std::vector<std::string> argv{kBroach, "hull"};
+    for (auto& w : broach::testing::split_words(args)) argv.push_back(std::move(w));
+    const broach::testing::Ran ran = broach::testing::run(argv, cwd.empty() ? dir_ : cwd);
     Outcome r;
-    r.exit_code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    fs::remove(out);
-    fs::remove(err);
+    r.exit_code = ran.exit_code;
+    r.out = ran.out;
+    r.err = ran.err;
     return r;
   }
 

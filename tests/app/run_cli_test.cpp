@@ -154,9 +154,8 @@ TEST(RunCli, ForcesAddNamedColumnsToTheCsvAndTheStoreAndChangeNothingElse) {
                        "    assert names[-1] == 'coriolis_N' and units[-1] == 'N m', names[-1]\n"
                        "    assert 'forces' not in [n for n in f['channels/name'].asstr()[...]]\n"
                        "print('ok')\n";
-  const auto check = std::system(("/usr/bin/python3 " + py.string() + " " + h5.string() + " > " +
-                                  py.string() + ".out 2>&1").c_str());
-  EXPECT_EQ(check, 0) << testing::slurp_file(py.string() + ".out");
+  const testing::Ran check = testing::run({"/usr/bin/python3", py.string(), h5.string()}, {}, true);
+  EXPECT_EQ(check.exit_code, 0) << check.out;
 }
 
 TEST(CalmCli, JsonHasTheDocumentedKeysAndThrustEqualsResistance) {

@@ -3,6 +3,8 @@
 // library, the case mode, and bad input (exit code 2 with a message naming the key or
 // option).
 #include <gtest/gtest.h>
+
+#include "tests/spawn.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -29,19 +31,10 @@ struct Outcome {
 };
 
 Outcome run(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / ("broach_surf_cli_err_" + std::to_string(::getpid()));
-  const std::string cmd = kBroach + " " + args + " 2>'" + err.string() + "'";
-  Outcome o;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  std::size_t n;
-  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) o.out.append(buf.data(), n);
-  const int st = ::pclose(p);
-  o.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream f(err);
-  o.err.assign(std::istreambuf_iterator<char>(f), {});
-  fs::remove(err);
-  return o;
+  std::vector<std::string> argv{kBroach};
+  for (auto& w : broach::testing::split_words(args)) argv.push_back(std::move(w));
+  const broach::testing::Ran ran = broach::testing::run(argv);
+  return {ran.exit_code, ran.out, ran.err};
 }
 
 fs::path write_model(const std::string& name, const json& j) {

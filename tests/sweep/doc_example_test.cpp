@@ -3,6 +3,8 @@
 // external links into OUT.h5.parts/.
 #include <gtest/gtest.h>
 
+#include "tests/spawn.hpp"
+
 #include <cstdio>
 #include <sstream>
 
@@ -23,18 +25,14 @@ std::string python_example() {
 
 /// Runs the example on `h5`; its stdout, and the exit code in `code`.
 std::string run_example(const fs::path& script, const fs::path& h5, int& code) {
-  const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + h5.string() + "' 2>&1";
-  std::string out;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  char buf[512];
-  while (p && std::fgets(buf, sizeof buf, p)) out += buf;
-  const int status = p ? ::pclose(p) : -1;
-  code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
+  const broach::testing::Ran ran = broach::testing::run({"/usr/bin/python3", script.string(), h5.string()}, {}, true);
+  code = ran.exit_code;
+  return ran.out;
 }
 
 TEST(ResultsFormatDoc, PythonExampleReadsAFinishedAndAnUnfinishedStore) {
-  if (::system("/usr/bin/python3 -c 'import h5py' 2>/dev/null") != 0) GTEST_SKIP() << "python3-h5py not installed";
+  if (broach::testing::run({"/usr/bin/python3", "-c", "import h5py"}).exit_code != 0)
+    GTEST_SKIP() << "python3-h5py not installed";
   const auto d = scratch();
   const std::string code_text = python_example();
   ASSERT_FALSE(code_text.empty()) << "no python block under '## Reading it' in docs/results-format.md";

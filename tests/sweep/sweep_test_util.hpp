@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/spawn.hpp"
 #include "sweep/store.hpp"
 
 extern char** environ;
@@ -63,27 +64,12 @@ struct Result {
 inline pid_t spawn(const std::vector<std::string>& args, const fs::path& out_file, const fs::path& err_file) {
   std::vector<std::string> all{kBroach};
   all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, kBroach.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  EXPECT_EQ(rc, 0) << std::strerror(rc);
+  const pid_t pid = broach::testing::start(all, out_file, err_file);
+  EXPECT_GE(pid, 0) << "cannot start " << kBroach;
   return pid;
 }
 
-inline int wait_for(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return -1;
-}
+inline int wait_for(pid_t pid) { return broach::testing::wait_exit(pid); }
 
 inline Result run_broach(const std::vector<std::string>& args, const fs::path& dir) {
   const fs::path o = dir / "stdout.txt", e = dir / "stderr.txt";
