@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -31,7 +32,7 @@ std::vector<double> expand(const std::vector<std::string>& items, const std::str
     } else if (c2 != t.npos) {
       const auto a = parse_finite(t.substr(0, c1)), b = parse_finite(t.substr(c1 + 1, c2 - c1 - 1));
       const auto n = parse_finite(t.substr(c2 + 1));
-      if (a && b && n && *n >= 1 && *n <= 10000 && *n == std::floor(*n)) {
+      if (a && b && n && *n >= 1 && *n <= std::numeric_limits<int>::max() && *n == std::floor(*n)) {
         const int count = static_cast<int>(*n);
         for (int i = 0; i < count; ++i) v.push_back(count == 1 ? *a : *a + (*b - *a) * i / (count - 1));
         continue;

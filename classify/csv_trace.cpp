@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -20,14 +19,6 @@ enum Col { kT, kU, kHeading, kYawRate, kNozzle, kXi, kNumCols };
 constexpr std::array<std::string_view, kNumCols> kColNames = {
     "t_s", "u_wave_mps", "heading_deg", "yaw_rate_deg_s", "nozzle_deg", "xi_over_lambda"};
 constexpr int kNumRequired = kXi;  // every column before xi_over_lambda is required
-
-std::string_view trim(std::string_view s) {
-  const char* ws = " \t\r\n";
-  const auto b = s.find_first_not_of(ws);
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(ws);
-  return s.substr(b, e - b + 1);
-}
 
 class Issues {
  public:

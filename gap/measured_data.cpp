@@ -16,13 +16,6 @@ namespace broach::gap {
 namespace fs = std::filesystem;
 namespace {
 
-std::string trim(std::string s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
 std::string at_line(const fs::path& f, int line) { return f.string() + " line " + std::to_string(line); }
 
 // The range a prescribed condition must lie in (the model's captive tests can reproduce it).
@@ -138,10 +131,10 @@ TestTable read_test_table(const fs::path& file, TestType type, InputIssues& issu
   int n = 0;
   while (std::getline(in, line)) {
     ++n;
-    const std::string s = trim(line);
+    const std::string s(trim(line));
     if (s.empty()) continue;
     if (s[0] == '#') {
-      t.comments.push_back(trim(s.substr(1)));
+      t.comments.emplace_back(trim(std::string_view(s).substr(1)));
       continue;
     }
     const auto cells = split_csv_line(s);

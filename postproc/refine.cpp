@@ -14,7 +14,6 @@ namespace broach::postproc {
 
 namespace {
 using Point = std::tuple<std::string, double, double, double, double>;  // variant, heading, H/λ, λ/L, Fr
-Point point_of(const Cell& c) { return {c.point.variant, c.point.heading_deg, c.point.H_over_lambda, c.point.lambda_over_L, c.point.Fr}; }
 Point point_of(const sweep::RunPoint& p) { return {p.variant, p.heading_deg, p.H_over_lambda, p.lambda_over_L, p.Fr}; }
 
 const std::pair<LineAxis, double sweep::Refinement::*> kAxes[] = {
@@ -25,7 +24,7 @@ const std::pair<LineAxis, double sweep::Refinement::*> kAxes[] = {
 
 std::vector<sweep::RunPoint> refinement_points(const std::vector<Cell>& cells, const sweep::Refinement& tolerance) {
   std::set<Point> occupied;  // every run, labelled or not
-  for (const Cell& c : cells) occupied.insert(point_of(c));
+  for (const Cell& c : cells) occupied.insert(point_of(c.point));
   std::set<Point> mids;
   for (const auto& [axis, member] : kAxes) {
     const double tol = tolerance.*member;
@@ -111,10 +110,10 @@ RefineReport refine_sweep(const sweep::SweepOptions& options, const sweep::Refin
     const SweepOutcomes labelled = classify_store(r.output);
     if (round == 0)
       for (std::size_t i = 0; i < rep.grid_runs && i < labelled.cells.size(); ++i)
-        known.insert(point_of(labelled.cells[i]));
+        known.insert(point_of(labelled.cells[i].point));
     std::vector<Cell> cells;
     for (const Cell& c : labelled.cells)
-      if (known.count(point_of(c))) cells.push_back(c);
+      if (known.count(point_of(c.point))) cells.push_back(c);
     const std::vector<sweep::RunPoint> next = refinement_points(cells, tolerance);
     if (next.empty()) break;
     log << "broach sweep: refinement round " << round + 1 << ": " << next.size()

@@ -6,7 +6,6 @@
 #include "solver/force_sections.hpp"
 #include "solver/core/input_error.hpp"
 #include "solver/core/json_reader.hpp"
-#include "solver/waves/regular_wave.hpp"
 
 namespace broach::postproc {
 
@@ -22,14 +21,8 @@ sweep::RunConstants constants_from_case(const std::string& case_text, const swee
     for (const auto& i : e.issues()) named.add(source + " " + i.where, i.message);
     named.throw_if_any();
   }
-  sweep::RunConstants k;
-  k.Lpp_m = c.hull.Lpp_m;
-  k.g_m_s2 = c.environment.g_m_s2;
-  k.wave_length_m = point.lambda_over_L * c.hull.Lpp_m;
-  k.celerity_mps = RegularWave{0.0, k.wave_length_m, k.g_m_s2, c.environment.rho_kg_m3, 1.0}.celerity();
-  k.calm_speed_mps = point.Fr * std::sqrt(k.g_m_s2 * k.Lpp_m);
-  k.max_deflection_rad = force_models_of(c).autopilot.max_deflection_rad;
-  return k;
+  return sweep::run_constants(point, c.hull.Lpp_m, c.environment.g_m_s2,
+                              force_models_of(c).autopilot.max_deflection_rad);
 }
 
 double celerity_froude(double lambda_over_L) {

@@ -54,7 +54,6 @@ radiation::HydroDatabase rest_database(const Case& c, const CraftModel& m, const
   return source(radiation::hull_key(wet.wetted_w, wet.G_w, o), omegas, headings, compute);
 }
 
-
 MadeModel froude_krylov(const ModelContext& x) {
   FroudeKrylovConfig fk;
   fk.rho_kg_m3 = x.the_case.environment.rho_kg_m3;

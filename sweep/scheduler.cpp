@@ -59,7 +59,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 constexpr double kPi = 3.14159265358979323846;
 
 
-
 /// The craft of one variant and the calm-water states of its Froude numbers.
 struct VariantModels {
   std::unique_ptr<BuiltCraft> built;
@@ -144,26 +143,16 @@ RunRecord record_of(const Job& j) {
   return r;
 }
 
-/// What the classifier needs of a run at `p` on `craft`: the solver's own numbers (the
-/// wave of free_sailing_conditions, the start speed of calm_water_equilibrium).
-RunConstants run_constants(const Craft& craft, const RunPoint& p) {
-  RunConstants k;
-  k.Lpp_m = craft.Lpp_m;
-  k.g_m_s2 = craft.g_m_s2;
-  k.wave_length_m = p.lambda_over_L * craft.Lpp_m;
-  k.celerity_mps = RegularWave{0.0, k.wave_length_m, craft.g_m_s2, craft.rho_kg_m3, 1.0}.celerity();
-  k.calm_speed_mps = craft.froude_to_speed(p.Fr);
-  k.max_deflection_rad = craft.autopilot.max_deflection_rad;
-  return k;
-}
-
 /// One job, start to end; never throws (a solver exception is the run's "failed" status).
 RunRecord run_job(const Job& j, const std::map<std::string, VariantModels>& models, const RunSettings& settings) {
   RunRecord r = record_of(j);
   const auto t0 = std::chrono::steady_clock::now();
   r.status = RunStatus::failed;
   const VariantModels& vm = models.at(j.point.variant);
-  if (vm.built) r.constants = run_constants(vm.built->craft, j.point);
+  if (vm.built) {
+    const Craft& craft = vm.built->craft;
+    r.constants = run_constants(j.point, craft.Lpp_m, craft.g_m_s2, craft.autopilot.max_deflection_rad);
+  }
   if (!vm.built) {
     r.message = "variant " + j.point.variant + " could not be built: " + vm.error;
   } else if (auto e = vm.calm_error.find(j.point.Fr); e != vm.calm_error.end()) {

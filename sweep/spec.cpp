@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "solver/core/json_reader.hpp"
@@ -12,8 +13,7 @@
 
 namespace broach::sweep {
 
-// π as the scheduler writes it: degrees to radians the one way everywhere.
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 namespace {
 
 using nlohmann::json;

@@ -209,6 +209,17 @@ void quiet_hdf5() {
   });
 }
 
+RunConstants run_constants(const RunPoint& p, double Lpp_m, double g_m_s2, double max_deflection_rad) {
+  RunConstants k;
+  k.Lpp_m = Lpp_m;
+  k.g_m_s2 = g_m_s2;
+  k.wave_length_m = p.lambda_over_L * Lpp_m;
+  k.celerity_mps = RegularWave{.length_m = k.wave_length_m, .g_m_s2 = g_m_s2}.celerity();
+  k.calm_speed_mps = p.Fr * std::sqrt(g_m_s2 * Lpp_m);
+  k.max_deflection_rad = max_deflection_rad;
+  return k;
+}
+
 std::string status_text(const std::optional<RunStatus>& s) {
   return s ? std::string(to_string(*s)) : std::string("pending");
 }

@@ -49,6 +49,11 @@ struct RunConstants {
   bool known() const { return std::isfinite(Lpp_m); }
 };
 
+/// The constants of a run at `p` on a craft of length `Lpp_m` in gravity `g_m_s2`, steered
+/// to at most `max_deflection_rad`: λ = (λ/L) Lpp, c of that deep-water wave, U0 = Fr sqrt(g
+/// Lpp), as the solver computes them.
+RunConstants run_constants(const RunPoint& p, double Lpp_m, double g_m_s2, double max_deflection_rad);
+
 /// A run's status as the store writes it: "pending" for a job without a run, else
 /// to_string(RunStatus).
 std::string status_text(const std::optional<RunStatus>& s);

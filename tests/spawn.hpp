@@ -87,7 +87,8 @@ struct Ran {
   std::string out, err;  ///< err is empty with merge_err (it is in out)
 };
 
-inline std::string read_whole(const std::filesystem::path& p) {
+/// The whole content of a file (empty if it cannot be read).
+inline std::string slurp_file(const std::filesystem::path& p) {
   std::ifstream f(p, std::ios::binary);
   std::ostringstream s;
   s << f.rdbuf();
@@ -104,8 +105,8 @@ inline Ran run(const std::vector<std::string>& argv, const std::filesystem::path
   const fs::path out = dir / "stdout", err = dir / "stderr";
   Ran r;
   r.exit_code = wait_exit(start(argv, out, merge_err ? fs::path() : err, cwd));
-  r.out = read_whole(out);
-  if (!merge_err) r.err = read_whole(err);
+  r.out = slurp_file(out);
+  if (!merge_err) r.err = slurp_file(err);
   fs::remove_all(dir);
   return r;
 }

@@ -48,6 +48,14 @@ inline std::optional<double> parse_finite(std::string_view s) {
   return v;
 }
 
+/// `s` without the spaces, tabs, carriage returns and line feeds at either end.
+inline std::string_view trim(std::string_view s) {
+  constexpr std::string_view ws = " \t\r\n";
+  const auto b = s.find_first_not_of(ws);
+  if (b == std::string_view::npos) return {};
+  return s.substr(b, s.find_last_not_of(ws) - b + 1);
+}
+
 /// The fields of one CSV line (RFC 4180): split at the commas outside double quotes, a
 /// quoted field's "" read as one quote, each field trimmed of spaces, tabs and carriage
 /// returns. An empty line is one empty field.
@@ -76,11 +84,7 @@ inline std::vector<std::string> split_csv_line(std::string_view line) {
     }
   }
   out.push_back(std::move(cur));
-  for (auto& f : out) {
-    const auto b = f.find_first_not_of(" \t\r\n");
-    const auto e = f.find_last_not_of(" \t\r\n");
-    f = b == std::string::npos ? "" : f.substr(b, e - b + 1);
-  }
+  for (auto& f : out) f = std::string(trim(f));
   return out;
 }
 

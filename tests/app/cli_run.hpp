@@ -24,12 +24,7 @@ struct CliResult {
   std::string out, err;
 };
 
-inline std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+inline std::string slurp(const fs::path& p) { return testing::slurp_file(p); }
 
 inline fs::path scratch(const std::string& group) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();

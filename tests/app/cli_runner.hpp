@@ -16,13 +16,6 @@ struct CliResult {
   std::string out, err;
 };
 
-inline std::string slurp_file(const std::filesystem::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 /// `args`: the words after `broach`, split as split_words splits them (quote a path with
 /// spaces); run without a shell.
 inline CliResult run_broach(const std::string& args) {
